@@ -1,0 +1,187 @@
+# hcs-workbench -- a literate reproduction of Jimenez Oliva, Rodriguez-Lopez and
+# Khalil, "Fluctuations, correlations, and Casimir-like forces in the
+# homogeneous cooling state of a granular gas".
+#
+#   make            build every program and test driver
+#   make figures    every figure and equation-check table (QUALITY=quick|paper)
+#   make check      every test, ending with "N passed, N failed" (SAN=1: sanitizers)
+#   make report     collect the check tables into paper.md
+#   make chapters   weave each chapter into a self-contained HTML page
+#   make bench      benchmarks (speed is measured here, never in a test)
+#   make deps       install the Debian packages the workbench needs
+#   make clean      remove build/, data/quick and figures/quick (never paper data)
+#
+# The chapters (chapters/NN-slug.md) are the source: their noweb chunks are
+# tangled with notangle -L into $(B)/src, so compiler errors and the debugger
+# point at chapter lines.  Each chapter's figures and checks are described in
+# chapters/NN-slug.mk, included below.
+
+.DELETE_ON_ERROR:
+.SUFFIXES:
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -ec
+
+QUALITY ?= quick
+ifneq ($(QUALITY),quick)
+ifneq ($(QUALITY),paper)
+$(error QUALITY=$(QUALITY) is not one of quick, paper)
+endif
+endif
+
+SAN ?= 0
+ifeq ($(SAN),1)
+B := build/san
+DATA := $(B)/data/$(QUALITY)
+FIG := $(B)/figures/$(QUALITY)
+SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+else
+B := build
+DATA := data/$(QUALITY)
+FIG := figures/$(QUALITY)
+SANFLAGS :=
+endif
+
+CC := gcc
+CFLAGS := -std=c11 -O2 -g -Wall -Wextra -Wpedantic -Werror -Wshadow -Wdouble-promotion $(SANFLAGS)
+CPPFLAGS := -Isrc -I$(B)/src -Itests -MMD -MP
+LDFLAGS := $(SANFLAGS)
+LDLIBS := -lgsl -lgslcblas -lm
+GNUPLOT := gnuplot
+PKGS := build-essential libgsl-dev libcmocka-dev noweb gnuplot-nox pandoc
+
+CHAPTERS := $(sort $(wildcard chapters/*.md))
+REV := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+
+.PHONY: all figures check report chapters bench deps clean lint FORCE
+all:
+
+# ---------------------------------------------------------------- packages
+deps:
+	@missing=""; for p in $(PKGS); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "deps: installing$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	  else \
+	    echo "deps: missing Debian packages; run:  sudo apt-get install$$missing"; exit 1; \
+	  fi; \
+	fi
+
+# ---------------------------------------------------------------- tangling
+# $(B)/roots.mk lists every root chunk (a file name) of every chapter and the
+# rule that tangles it.  make rebuilds it, and restarts, when a chapter changes.
+NO_BUILD_GOALS := clean deps
+ifeq ($(filter-out $(NO_BUILD_GOALS),$(or $(MAKECMDGOALS),all)),)
+else
+$(B)/roots.mk: $(CHAPTERS) | deps
+	@mkdir -p $(@D) $(B)/src
+	@for c in $(CHAPTERS); do \
+	  for r in $$(noroots $$c | sed -n 's/^<<\(.*\)>>$$/\1/p'); do \
+	    echo "TANGLED += $(B)/src/$$r"; \
+	    echo "$(B)/src/$$r: $$c ; notangle -L -R'$$r' \$$< > \$$@.tmp && mv \$$@.tmp \$$@"; \
+	  done; \
+	done > $@.tmp && mv $@.tmp $@
+include $(B)/roots.mk
+endif
+
+TANGLED_C := $(filter %.c,$(TANGLED))
+TANGLED_H := $(filter %.h,$(TANGLED))
+MODULE_SRC := $(filter-out $(B)/src/test_% %_main.c,$(TANGLED_C)) $(wildcard src/*.c)
+PROGRAMS := $(patsubst $(B)/src/%_main.c,$(B)/bin/%,$(filter %_main.c,$(TANGLED_C)))
+TEST_SRC := $(filter $(B)/src/test_%,$(TANGLED_C)) $(filter-out tests/wb_test.c,$(wildcard tests/test_*.c))
+TESTS := $(addprefix $(B)/tests/,$(basename $(notdir $(TEST_SRC))))
+obj = $(B)/obj/$(basename $(notdir $(1))).o
+MODULE_OBJ := $(foreach s,$(MODULE_SRC),$(call obj,$(s))) $(B)/obj/wb_revision.o
+
+# ---------------------------------------------------------------- compiling
+define compile_rule
+$(call obj,$(1)): $(1) $(TANGLED_H) | $(B)/obj
+	$$(CC) $$(CPPFLAGS) $$(CFLAGS) -c $$< -o $$@
+endef
+$(foreach s,$(MODULE_SRC) $(TEST_SRC) $(filter %_main.c,$(TANGLED_C)) tests/wb_test.c,\
+  $(eval $(call compile_rule,$(s))))
+
+$(B)/obj $(B)/bin $(B)/tests:
+	@mkdir -p $@
+
+# The revision is compiled in; the file changes only when the revision does.
+$(B)/gen/wb_revision.c: FORCE
+	@mkdir -p $(@D)
+	@printf 'const char wb_revision[] = "%s";\n' '$(REV)' > $@.tmp
+	@if cmp -s $@.tmp $@; then rm $@.tmp; else mv $@.tmp $@; fi
+$(B)/obj/wb_revision.o: $(B)/gen/wb_revision.c | $(B)/obj
+	$(CC) $(CFLAGS) -c $< -o $@
+
+$(B)/libwb.a: $(MODULE_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(B)/bin/%: $(B)/obj/%_main.o $(B)/libwb.a | $(B)/bin
+	$(CC) $(LDFLAGS) $^ $(LDLIBS) -o $@
+
+$(B)/tests/%: $(B)/obj/%.o $(B)/obj/wb_test.o $(B)/libwb.a | $(B)/tests
+	$(CC) $(LDFLAGS) $^ $(LDLIBS) -lcmocka -o $@
+
+all: $(PROGRAMS) $(TESTS)
+
+-include $(wildcard $(B)/obj/*.d)
+
+# ---------------------------------------------------------------- figures
+# Each chapter's .mk adds its data rules and appends to FIGURES (PNG paths;
+# the SVG comes with each) and CHECKS (check tables).  A program writes the
+# data and the gnuplot script; gnuplot draws both formats.
+FIGURES :=
+CHECKS :=
+include $(wildcard chapters/*.mk)
+
+$(FIG)/%.png $(FIG)/%.svg: $(DATA)/gp/%.gp figures/style.gp
+	@mkdir -p $(@D)
+	$(GNUPLOT) $<
+	@test -s $(FIG)/$*.png && test -s $(FIG)/$*.svg
+
+$(DATA)/gp $(DATA)/checks $(FIG):
+	@mkdir -p $@
+
+figures: deps $(FIGURES) $(CHECKS)
+	@echo "figures: $(words $(FIGURES)) figures in $(FIG)/, $(words $(CHECKS)) check tables in $(DATA)/checks/"
+
+# ---------------------------------------------------------------- tests
+# Every part of the suite writes TAP lines ("ok ..." / "not ok ...") into
+# $(B)/tap/; the summary counts them.
+TAP := $(B)/tap
+check: deps all figures
+	@rm -rf $(TAP) && mkdir -p $(TAP)
+	@src/lint-chapters.sh $(CHAPTERS) > $(TAP)/lint.tap || true
+	@for t in $(TESTS); do \
+	  n=$$(basename $$t); \
+	  rc=0; WB_BIN=$(B)/bin CMOCKA_MESSAGE_OUTPUT=TAP $$t > $(TAP)/$$n.tap 2> $(TAP)/$$n.err || rc=$$?; \
+	  if [ $$rc != 0 ] && ! grep -q "^not ok" $(TAP)/$$n.tap; then \
+	    echo "not ok - $$n exited with status $$rc (see $(TAP)/$$n.err)" >> $(TAP)/$$n.tap; fi; \
+	done
+	@src/check-tables.sh $(CHECKS) > $(TAP)/checks.tap || true
+	@src/check-figures.sh $(FIGURES) > $(TAP)/figures.tap || true
+	@src/check-answers.sh $(B)/bin $(wildcard instructor/*.tsv) > $(TAP)/answers.tap || true
+	@grep -h '^not ok' $(TAP)/*.tap || true
+	@cat $(TAP)/*.tap | awk '/^ok /{p++} /^not ok /{f++} END{printf "%d passed, %d failed\n", p, f; exit (f > 0 || p == 0)}'
+
+# ---------------------------------------------------------------- report
+report: figures
+	@src/report.sh $(QUALITY) $(CHECKS) > paper.md.tmp && mv paper.md.tmp paper.md
+	@echo "report: paper.md from $(words $(CHECKS)) check tables"
+
+# ---------------------------------------------------------------- chapters
+HTML := $(patsubst chapters/%.md,$(B)/chapters/%.html,$(CHAPTERS))
+chapters: deps figures $(HTML)
+$(B)/chapters/%.html: chapters/%.md $(FIGURES)
+	@mkdir -p $(@D)
+	pandoc --standalone --self-contained --mathml --resource-path=chapters:. \
+	  --metadata title="$$(sed -n 's/^# //p;q' $<)" -f markdown -t html5 $< -o $@
+
+# ---------------------------------------------------------------- bench
+BENCH :=
+bench: deps all $(BENCH)
+
+clean:
+	rm -rf build data/quick figures/quick

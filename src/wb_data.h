@@ -1,0 +1,48 @@
+/* wb_data.h -- data files with a provenance header, written atomically.
+ *
+ * A data file is tab-separated text: '#' header lines (program, git revision,
+ * quality, command line, every parameter, seed, wall time, column names with
+ * units), then one row per line.  The body is buffered in memory and reaches
+ * the disk only at wb_data_commit, which writes "<path>.tmp" and renames it
+ * over <path>: an interrupted or failed run never leaves a half file. */
+#ifndef WB_DATA_H
+#define WB_DATA_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+typedef struct wb_data wb_data;
+
+/* Start a data file that will be written to path.  title is one line saying
+ * what the file holds.  Returns NULL (with a message on stderr) on failure. */
+wb_data *wb_data_open(const char *path, const char *title);
+
+/* Add a free "# ..." header line (a model choice, a note). */
+void wb_data_note(wb_data *f, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Name the columns, tab-separated, each with its unit in brackets where it
+ * has one: "k [1/lambda]\tS_rho_rho [V^2/N]". */
+void wb_data_columns(wb_data *f, const char *names);
+
+/* Append one row of n numbers, printed with 17 significant digits. */
+void wb_data_row(wb_data *f, const double *v, size_t n);
+
+/* The stream of the body, for rows that are not all numbers. */
+FILE *wb_data_body(wb_data *f);
+
+/* Write header and body to path atomically and free f.  0 on success; on
+ * failure prints one line on stderr, removes the temporary and returns -1. */
+int wb_data_commit(wb_data *f);
+
+/* Free f without writing anything. */
+void wb_data_discard(wb_data *f);
+
+/* Write the text in buf (len bytes) to path via "<path>.tmp" and rename.
+ * 0 on success, -1 with a message on stderr. */
+int wb_write_atomic(const char *path, const char *buf, size_t len);
+
+#endif

@@ -1,0 +1,81 @@
+/* wb_opts.h -- command-line options shared by every workbench program.
+ *
+ * Each program describes its options in a table of wb_opt; wb_opts_parse reads
+ * argv with getopt_long, converts and range-checks every value, and on any
+ * problem writes exactly one line into the caller's buffer, of the form
+ *     hcs: --alpha: 1.5 is outside (0, 1]
+ * Programs call wb_opts_parse_or_exit, which prints that line on stderr and
+ * exits with status 2 before anything is written to stdout or to a file.
+ * Every program also understands --help, --version and --quality. */
+#ifndef WB_OPTS_H
+#define WB_OPTS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+typedef enum {
+    WB_OPT_REAL,   /* value: double*; finite, inside [lo, hi] with open ends as set */
+    WB_OPT_INT,    /* value: long*;   an integer inside [lo, hi] */
+    WB_OPT_CHOICE, /* value: int*;    index into the NULL-terminated choices */
+    WB_OPT_PATH    /* value: const char**; any non-empty string */
+} wb_opt_kind;
+
+typedef struct {
+    const char *name;            /* long name without "--" */
+    wb_opt_kind kind;
+    void *value;                 /* holds the default on entry, the parsed value on exit */
+    const char *unit;            /* shown by --help; "" when dimensionless */
+    const char *help;            /* one line for --help */
+    double lo, hi;               /* valid range (REAL, INT); use +-HUGE_VAL for none */
+    int lo_open, hi_open;        /* 1 when that end of the range is excluded */
+    const char *const *choices;  /* CHOICE only */
+    int given;                   /* set by the parser: the option was on the command line */
+} wb_opt;
+
+/* What a program is, for --help and the provenance header of its files. */
+typedef struct {
+    const char *name;    /* "hcs coefficients" */
+    const char *usage;   /* the synopsis after the name */
+    const char *purpose; /* one paragraph */
+} wb_prog;
+
+enum { WB_OPTS_OK = 0, WB_OPTS_HELP = 1, WB_OPTS_VERSION = 3, WB_OPTS_ERROR = 2 };
+
+/* Parse argv[1..argc-1] against opts.  Returns WB_OPTS_OK, WB_OPTS_HELP or
+ * WB_OPTS_VERSION (nothing printed), or WB_OPTS_ERROR with one line (no
+ * newline) in err.  Values of options not given keep their defaults. */
+int wb_opts_parse(const wb_prog *prog, wb_opt *opts, size_t n, int argc, char **argv,
+                  char *err, size_t errlen);
+
+/* Print --help text: synopsis, purpose, one line per option with unit,
+ * default and valid range. */
+void wb_opts_help(FILE *out, const wb_prog *prog, const wb_opt *opts, size_t n);
+
+/* Parse, or act on --help / --version (exit 0) and on errors (one line on
+ * stderr, exit 2).  Also records prog, opts and argv as the run's provenance
+ * for wb_data (see wb_run_*). */
+void wb_opts_parse_or_exit(const wb_prog *prog, wb_opt *opts, size_t n, int argc, char **argv);
+
+/* Report a value that passed the syntax check but is refused by the physics
+ * (for example an alpha at which the HCS coefficients are unphysical): prints
+ * "prog: --name: <why>" on stderr and exits 2. */
+void wb_opts_refuse(const char *option, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3), noreturn))
+#endif
+    ;
+
+/* Write "--name value" for each option (the given ones and the defaults) as
+ * provenance lines "# param: --name = value" on out. */
+void wb_opts_write_params(FILE *out, const wb_opt *opts, size_t n);
+
+/* Provenance of the current run, recorded by wb_opts_parse_or_exit. */
+const char *wb_run_program(void);  /* "hcs coefficients", or "unknown" */
+const char *wb_run_quality(void);  /* value of --quality: "quick" or "paper" */
+double wb_run_seconds(void);       /* wall seconds since parsing started */
+void wb_run_write_provenance(FILE *out); /* program, revision, quality, command, params, seed */
+
+/* The git revision the programs were built from ("unknown" outside git). */
+extern const char wb_revision[];
+
+#endif

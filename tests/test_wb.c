@@ -1,0 +1,172 @@
+/* test_wb.c -- the support library: option parsing refuses every kind of bad
+ * input with one clear line, and data files appear whole or not at all. */
+#define _XOPEN_SOURCE 700
+#include "wb_check.h"
+#include "wb_data.h"
+#include "wb_opts.h"
+#include "wb_test.h"
+
+#include <string.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static const char *const noise_choices[] = {"colored", "white", NULL};
+static double alpha;
+static long d;
+static int noise;
+static const char *out;
+static const wb_prog prog = {"hcs", "--alpha A", "test program"};
+
+static wb_opt opts[] = {
+    {"alpha", WB_OPT_REAL, &alpha, "", "restitution", 0, 1, 1, 0, NULL, 0},
+    {"d", WB_OPT_INT, &d, "", "dimension", 2, 3, 0, 0, NULL, 0},
+    {"noise", WB_OPT_CHOICE, &noise, "", "noise", 0, 0, 0, 0, noise_choices, 0},
+    {"out", WB_OPT_PATH, &out, "", "file", 0, 0, 0, 0, NULL, 0},
+};
+enum { NOPTS = sizeof opts / sizeof opts[0] };
+
+/* Parse a NULL-terminated argument list; the error line goes to err. */
+static int parse(char *err, const char *first, ...)
+{
+    char *argv[16] = {(char *)"hcs"};
+    int argc = 1;
+    va_list ap;
+    va_start(ap, first);
+    for (const char *a = first; a && argc < 15; a = va_arg(ap, const char *)) argv[argc++] = (char *)a;
+    va_end(ap);
+    argv[argc] = NULL;
+    alpha = 0.9;
+    d = 2;
+    noise = 0;
+    out = NULL;
+    err[0] = '\0';
+    return wb_opts_parse(&prog, opts, NOPTS, argc, argv, err, 256);
+}
+
+static void test_opts__valid_values__are_converted(void **state)
+{
+    (void)state;
+    char err[256];
+    assert_int_equal(parse(err, "--alpha", "0.85", "--d=3", "--noise", "white", "--out", "x.tsv", NULL), WB_OPTS_OK);
+    assert_rel_close(alpha, 0.85, WB_TOL_EXACT);
+    assert_int_equal(d, 3);
+    assert_int_equal(noise, 1);
+    assert_string_equal(out, "x.tsv");
+    assert_int_equal(opts[0].given, 1);
+}
+
+static void test_opts__defaults__are_kept_when_not_given(void **state)
+{
+    (void)state;
+    char err[256];
+    assert_int_equal(parse(err, NULL), WB_OPTS_OK);
+    assert_rel_close(alpha, 0.9, WB_TOL_EXACT);
+    assert_int_equal(opts[0].given, 0);
+}
+
+/* Each bad input gives exactly the documented one-line message. */
+static void expect_error(const char *want, const char *a, const char *b)
+{
+    char err[256];
+    assert_int_equal(parse(err, a, b, NULL), WB_OPTS_ERROR);
+    assert_string_equal(err, want);
+}
+
+static void test_opts__bad_input__one_clear_line(void **state)
+{
+    (void)state;
+    expect_error("hcs: --alpha: 1.5 is outside (0, 1]", "--alpha", "1.5");
+    expect_error("hcs: --alpha: 0 is outside (0, 1]", "--alpha", "0");
+    expect_error("hcs: --alpha: -0.5 is outside (0, 1]", "--alpha", "-0.5");
+    expect_error("hcs: --alpha: '0.8x' is not a number", "--alpha", "0.8x");
+    expect_error("hcs: --alpha: '' is not a number", "--alpha", "");
+    expect_error("hcs: --alpha: 'nan' is not a finite number", "--alpha", "nan");
+    expect_error("hcs: --alpha: 'inf' is not a finite number", "--alpha", "inf");
+    expect_error("hcs: --d: 4 is outside [2, 3]", "--d", "4");
+    expect_error("hcs: --d: '2.5' is not an integer", "--d", "2.5");
+    expect_error("hcs: --noise: 'pink' is not one of colored, white", "--noise", "pink");
+    expect_error("hcs: --quality: 'best' is not one of quick, paper", "--quality", "best");
+    expect_error("hcs: --bogus: unknown option (see --help)", "--bogus", NULL);
+    expect_error("hcs: --alpha: a value is missing", "--alpha", NULL);
+    expect_error("hcs: 'extra': unexpected argument (see --help)", "extra", NULL);
+    expect_error("hcs: --out: the value is empty", "--out", "");
+}
+
+static void test_opts__help_and_version__are_recognised(void **state)
+{
+    (void)state;
+    char err[256];
+    assert_int_equal(parse(err, "--help", NULL), WB_OPTS_HELP);
+    assert_int_equal(parse(err, "--version", NULL), WB_OPTS_VERSION);
+}
+
+static int file_exists(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0;
+}
+
+static void test_data__commit__writes_whole_file_and_no_temporary(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/wbtestXXXXXX", path[256], tmp[300], line[256];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/x.tsv", dir);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    wb_data *f = wb_data_open(path, "a test file");
+    wb_data_columns(f, "a\tb");
+    double row[2] = {1.0, 0.1};
+    wb_data_row(f, row, 2);
+    assert_false(file_exists(path)); /* nothing on disk before the commit */
+    assert_int_equal(wb_data_commit(f), 0);
+    assert_true(file_exists(path));
+    assert_false(file_exists(tmp));
+    FILE *in = fopen(path, "r");
+    int header = 0, rows = 0, wall = 0;
+    while (fgets(line, sizeof line, in)) {
+        if (line[0] == '#') header++; else rows++;
+        if (strncmp(line, "# wall_time_s:", 14) == 0) wall = 1;
+        if (line[0] != '#') assert_string_equal(line, "1\t0.10000000000000001\n");
+    }
+    fclose(in);
+    assert_true(header >= 5);
+    assert_int_equal(rows, 1);
+    assert_true(wall);
+    remove(path);
+    rmdir(dir);
+}
+
+static void test_data__failed_commit__leaves_nothing(void **state)
+{
+    (void)state;
+    wb_data *f = wb_data_open("/nonexistent-dir/x.tsv", "cannot be written");
+    wb_data_columns(f, "a");
+    assert_int_equal(wb_data_commit(f), -1);
+    assert_false(file_exists("/nonexistent-dir/x.tsv.tmp"));
+    wb_data_discard(NULL);
+}
+
+static void test_check__status__follows_tolerance(void **state)
+{
+    (void)state;
+    assert_true(wb_check_agrees(1.0 + 1e-13, 1.0, 1e-12));
+    assert_false(wb_check_agrees(1.0 + 1e-11, 1.0, 1e-12));
+    assert_true(wb_check_agrees(1e-13, 0.0, 1e-12)); /* absolute at a zero reference */
+    assert_false(wb_check_agrees(NAN, 1.0, 1.0));   /* NaN never passes */
+    assert_string_equal(wb_status_name(WB_ERRATUM), "ERRATUM");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_opts__valid_values__are_converted),
+        cmocka_unit_test(test_opts__defaults__are_kept_when_not_given),
+        cmocka_unit_test(test_opts__bad_input__one_clear_line),
+        cmocka_unit_test(test_opts__help_and_version__are_recognised),
+        cmocka_unit_test(test_data__commit__writes_whole_file_and_no_temporary),
+        cmocka_unit_test(test_data__failed_commit__leaves_nothing),
+        cmocka_unit_test(test_check__status__follows_tolerance),
+    };
+    return cmocka_run_group_tests_name("wb support library", tests, NULL, NULL);
+}
