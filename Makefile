@@ -18,6 +18,7 @@
 
 .DELETE_ON_ERROR:
 .SUFFIXES:
+.SECONDARY:
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 
@@ -97,7 +98,7 @@ MODULE_OBJ := $(foreach s,$(MODULE_SRC),$(call obj,$(s))) $(B)/obj/wb_revision.o
 
 # ---------------------------------------------------------------- compiling
 define compile_rule
-$(call obj,$(1)): $(1) $(TANGLED_H) | $(B)/obj
+$(call obj,$(1)): $(1) $(if $(filter $(B)/src/%,$(1)),$(TANGLED_H)) | $(B)/obj
 	$$(CC) $$(CPPFLAGS) $$(CFLAGS) -c $$< -o $$@
 endef
 $(foreach s,$(MODULE_SRC) $(TEST_SRC) $(filter %_main.c,$(TANGLED_C)) tests/wb_test.c,\
