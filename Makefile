@@ -135,7 +135,11 @@ all: $(PROGRAMS) $(TESTS)
 # data and the gnuplot script; gnuplot draws both formats.
 FIGURES :=
 CHECKS :=
+# Extra test commands, each writing TAP lines on stdout (run by make check).
+CHECK_TAP :=
 include $(wildcard chapters/*.mk)
+# Workbench-wide parts that are not chapters (the woven book, ...).
+include $(wildcard mk/*.mk)
 
 $(FIG)/%.png $(FIG)/%.svg: $(DATA)/gp/%.gp figures/style.gp
 	@mkdir -p $(@D)
@@ -164,6 +168,7 @@ check: deps all figures
 	@src/check-tables.sh $(CHECKS) > $(TAP)/checks.tap || true
 	@src/check-figures.sh $(FIGURES) > $(TAP)/figures.tap || true
 	@src/check-answers.sh $(B)/bin $(wildcard instructor/*.tsv) > $(TAP)/answers.tap || true
+	@$(foreach c,$(CHECK_TAP),$(c) > $(TAP)/$(notdir $(firstword $(c))).tap || true;)
 	@grep -h '^not ok' $(TAP)/*.tap || true
 	@cat $(TAP)/*.tap | awk '/^ok /{p++} /^not ok /{f++} END{printf "%d passed, %d failed\n", p, f; exit (f > 0 || p == 0)}'
 
