@@ -168,6 +168,7 @@ check: deps all figures
 	@src/check-tables.sh $(CHECKS) > $(TAP)/checks.tap || true
 	@src/check-figures.sh $(FIGURES) > $(TAP)/figures.tap || true
 	@src/check-answers.sh $(B)/bin $(wildcard instructor/*.tsv) > $(TAP)/answers.tap || true
+	@src/check-prose.sh $(DATA)/checks $(CHAPTERS) > $(TAP)/prose.tap || true
 	@$(foreach c,$(CHECK_TAP),$(c) > $(TAP)/$(notdir $(firstword $(c))).tap || true;)
 	@grep -h '^not ok' $(TAP)/*.tap || true
 	@cat $(TAP)/*.tap | awk '/^ok /{p++} /^not ok /{f++} END{printf "%d passed, %d failed\n", p, f; exit (f > 0 || p == 0)}'

@@ -1,0 +1,25 @@
+#!/bin/sh
+# check-prose.sh CHECKS_DIR CHAPTER.md... -- TAP lines: every number the
+# prose quotes from a computation still agrees with it.  A chapter marks such a
+# number as a pandoc span
+#     [0.812]{.num check="hcs.alpha_min.k_m_1.d2"}
+# and this script finds the row with that check_id in CHECKS_DIR/*.tsv and
+# requires its computed value, rounded to the significant digits the prose
+# shows, to equal the quoted number.  A number typed by hand therefore cannot
+# drift from the code.  Support code: explains no physics.
+dir=$1; shift
+for c in "$@"; do
+  grep -o '\[[-+0-9.eE]*\]{\.num check="[^"]*"}' "$c" | while IFS= read -r span; do
+    num=$(printf '%s' "$span" | sed 's/^\[\([^]]*\)\].*/\1/')
+    id=$(printf '%s' "$span" | sed 's/.*check="\([^"]*\)".*/\1/')
+    val=$(cat "$dir"/*.tsv 2>/dev/null | awk -F '\t' -v id="$id" '$1 == id { print $4; exit }')
+    if [ -z "$val" ]; then echo "not ok - prose $c: $num quotes $id, which no check table has"; continue; fi
+    # significant digits shown in the prose number
+    digits=$(printf '%s' "$num" | sed 's/[eE].*//; s/[-+.]//g; s/^0*//' | awk '{ print length($0) }')
+    if awk -v q="$num" -v v="$val" -v n="$digits" 'BEGIN { f = sprintf("%." n "g", v) + 0; exit !(f == q + 0) }'; then
+      echo "ok - prose $c: $num = $id ($val)"
+    else
+      echo "not ok - prose $c: quotes $num for $id, but the computation gives $val"
+    fi
+  done
+done
