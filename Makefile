@@ -136,7 +136,7 @@ all: $(PROGRAMS) $(TESTS)
 FIGURES :=
 CHECKS :=
 # Extra test commands, each writing TAP lines on stdout (run by make check).
-CHECK_TAP :=
+CHECK_TAP := tests/test-lint.sh
 include $(wildcard chapters/*.mk)
 # Workbench-wide parts that are not chapters (the woven book, ...).
 include $(wildcard mk/*.mk)
