@@ -91,3 +91,15 @@ const char *wb_test_bin(const char *name)
     snprintf(path, sizeof path, "%s/%s", bin && *bin ? bin : "build/bin", name);
     return path;
 }
+
+int wb_test_run_prog(const char *prog, const char *const *args, char *out, char *err)
+{
+    const char *argv[64] = {wb_test_bin(prog)};
+    int n = 1;
+    while (args[n - 1] && n < 63) {
+        argv[n] = args[n - 1];
+        n++;
+    }
+    argv[n] = NULL;
+    return wb_test_run(argv, NULL, out, WB_TEST_BUF, err, WB_TEST_BUF);
+}

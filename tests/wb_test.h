@@ -49,6 +49,11 @@ int wb_test_run(const char *const argv[], const char *dir, char *out, size_t out
  * to the build's bin folder), else build/bin/name.  Static storage. */
 const char *wb_test_bin(const char *name);
 
+/* Run the workbench program prog (found by wb_test_bin) with the
+ * NULL-terminated args; out and err must hold WB_TEST_BUF bytes. */
+#define WB_TEST_BUF 8192
+int wb_test_run_prog(const char *prog, const char *const *args, char *out, char *err);
+
 /* 1 when exactly one line of text was written */
 int wb_test_one_line(const char *s);
 

@@ -1,0 +1,39 @@
+/* wb_cmd.h -- the plumbing every workbench program shares: subcommands, and
+ * the data file + gnuplot script pair that a figure subcommand writes.
+ * Support code: explains no physics. */
+#ifndef WB_CMD_H
+#define WB_CMD_H
+
+#include "wb_data.h"
+#include "wb_gnuplot.h"
+#include "wb_opts.h"
+
+#include <stddef.h>
+
+/* One subcommand: `prog name [options]`. */
+typedef struct {
+    const char *name;
+    int (*run)(int argc, char **argv); /* argv[0] is the subcommand's name */
+    const char *what;                  /* one line for --help */
+} wb_cmd;
+
+/* Run the subcommand named by argv[1].  `prog --help` lists the subcommands
+ * (exit 0), `prog --version` prints the revision.  When argv[1] is an option
+ * and fallback is not NULL, fallback(argc, argv) runs (a program whose main
+ * contract takes options only).  A missing or unknown subcommand gets one
+ * line on stderr and status 2. */
+int wb_cmd_dispatch(const char *prog, const char *purpose, const wb_cmd *cmds, size_t n,
+                    int (*fallback)(int, char **), int argc, char **argv);
+
+/* The --out/--gp/--fig options of a figure subcommand. */
+#define WB_OPT_OUT(var) {"out", WB_OPT_PATH, &(var), "", "data file to write", 0, 0, 0, 0, NULL, 0}
+#define WB_OPT_GP(var) {"gp", WB_OPT_PATH, &(var), "", "gnuplot script to write (with --fig)", 0, 0, 0, 0, NULL, 0}
+#define WB_OPT_FIG(var) {"fig", WB_OPT_PATH, &(var), "", "figure path without extension (with --gp)", 0, 0, 0, 0, NULL, 0}
+
+/* Refuse (exit 2) a run without --out, or with only one of --gp and --fig. */
+void wb_cmd_need_outputs(const char *out, const char *gp, const char *fig);
+
+/* Commit the data file and, if g is not NULL, the script; the exit status. */
+int wb_cmd_commit(wb_data *f, wb_gp *g);
+
+#endif
