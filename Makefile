@@ -175,7 +175,7 @@ check: deps all figures
 
 # ---------------------------------------------------------------- report
 report: figures
-	@src/report.sh $(QUALITY) $(CHECKS) > paper.md.tmp && mv paper.md.tmp paper.md
+	@src/report.sh $(QUALITY) "$(FIGURES)" $(CHECKS) > paper.md.tmp && mv paper.md.tmp paper.md
 	@echo "report: paper.md from $(words $(CHECKS)) check tables"
 
 # ---------------------------------------------------------------- chapters

@@ -1,8 +1,8 @@
 #!/bin/sh
-# report.sh QUALITY TABLE.tsv... -- the reproduction report (paper.md) in
+# report.sh QUALITY "FIGURE.png..." TABLE.tsv... -- the reproduction report (paper.md) in
 # Markdown, generated from the equation-check tables; never typed by hand.
 # Support code: explains no physics.
-q=$1; shift
+q=$1; figs=$2; shift 2
 rev=$(git describe --always --dirty 2>/dev/null || echo unknown)
 cat <<HEAD
 # Reproduction report
@@ -30,3 +30,17 @@ done
 echo "## Errata"
 echo
 awk -F '\t' '/^#/ { next } $7 == "ERRATUM" { printf "- `%s` (%s): %s -- printed form gives %.10g, the reference %.10g.\n", $2, $1, $3, $4, $5 }' "$@"
+echo
+echo "## Figures"
+echo
+echo "Each figure is drawn from data written by one program run; the make target"
+echo "rebuilds it (and what it depends on).  The header of the data file beside it"
+echo "(\`data/$q/\`) names the model, the parameters and the revision."
+echo
+for f in $figs; do
+  name=$(basename "$f" .png)
+  echo "- \`make $f\`"
+  echo
+  echo "  ![$name]($f)"
+  echo
+done
