@@ -1,0 +1,64 @@
+# mk/book.mk -- the woven book (issue 7): every chapter and the reproduction
+# report woven into one offline site under $(B)/book/, checked page by page
+# in headless Chromium by make check.  Included by the Makefile; $(B),
+# $(DATA), $(FIG), $(QUALITY), $(CHAPTERS), $(FIGURES) and $(CHECKS) come
+# from it.
+#
+#   make book        $(B)/book/index.html, one page per chapter, paper.html
+#   make check-book  build the book and run only its browser check (TAP)
+#
+# A chapter's check tables are the checks/NAME.tsv its chapters/NN-slug.mk
+# adds to CHECKS; its figures are Markdown images relative to the chapter,
+# ![caption](../figures/quick/NAME.png), shown from $(FIG) (the quality being
+# built) and copied into the book with the SVG beside them.
+
+PKGS += chromium
+
+BOOK := $(B)/book
+BOOK_TOOLS := $(wildcard src/book/*)
+BOOK_CHAPTER_PAGES := $(patsubst chapters/%.md,$(BOOK)/%.html,$(CHAPTERS))
+BOOK_PAGES := $(BOOK)/index.html $(BOOK_CHAPTER_PAGES) $(BOOK)/paper.html
+BOOK_ASSETS := $(BOOK)/book.css $(BOOK)/book-check.js
+# check-book.sh takes the book folder from WB_BOOK (a CHECK_TAP entry is one
+# word: the Makefile's foreach splits entries at spaces) and the pages from
+# its manifest.
+export WB_BOOK := $(BOOK)
+BOOK_CHECK := src/book/check-book.sh
+
+.PHONY: book check-book
+book: $(BOOK_PAGES) $(BOOK_ASSETS)
+	@echo "book: $(words $(BOOK_PAGES)) pages in $(BOOK)/ (open $(BOOK)/index.html)"
+
+# The table of contents: slug, title, one line, check tables per chapter.
+$(BOOK)/manifest.tsv: $(CHAPTERS) $(wildcard $(CHAPTERS:.md=.mk)) src/book/manifest.sh | deps
+	@mkdir -p $(@D)
+	src/book/manifest.sh $(CHAPTERS) > $@.tmp && mv $@.tmp $@
+
+$(BOOK_CHAPTER_PAGES): $(BOOK)/%.html: chapters/%.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) $(FIGURES) $(CHECKS) | deps
+	src/book/page.sh chapter $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
+
+$(BOOK)/src/index.md: $(BOOK)/manifest.tsv $(CHECKS) $(BOOK_TOOLS)
+	@mkdir -p $(@D)
+	src/book/index.sh $(BOOK)/manifest.tsv $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
+
+# The report, woven from the same source as paper.md (make report).
+$(BOOK)/src/paper.md: $(CHECKS) src/report.sh
+	@mkdir -p $(@D)
+	src/report.sh $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
+
+$(BOOK)/index.html: $(BOOK)/src/index.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
+	src/book/page.sh index $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
+
+$(BOOK)/paper.html: $(BOOK)/src/paper.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
+	src/book/page.sh report $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
+
+$(BOOK_ASSETS): $(BOOK)/%: src/book/%
+	@mkdir -p $(@D)
+	cp $< $@
+
+# The browser check: make check builds the book first, then runs it with
+# the other TAP commands.
+check: book
+CHECK_TAP += $(BOOK_CHECK)
+check-book: book
+	@$(BOOK_CHECK)

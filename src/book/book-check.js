@@ -1,0 +1,80 @@
+/* book-check.js -- the self-check of one page of the woven book.
+ * Loaded by every page (src/book/page.html); on the load event it writes its
+ * findings, one per line, into <pre id="book-check" hidden>, which
+ * check-book.sh reads from the DOM that headless Chromium dumps:
+ *   count KIND N [EXPECTED]   how many things of a kind were checked
+ *   fail KIND DETAIL          a failure (missing image, dangling anchor, ...)
+ *   link HREF                 a relative link to another file, checked by
+ *                             check-book.sh against the files and their DOMs
+ *   external HREF             a link off the site (the book is offline)
+ * Support code for the woven book: explains no physics. */
+(function () {
+  'use strict';
+  function run() {
+    var out = [];
+    function fail(kind, detail) { out.push('fail ' + kind + ' ' + String(detail).replace(/\s+/g, ' ')); }
+    var i;
+
+    // images: each <img> must have loaded and have a width
+    var imgs = document.images;
+    for (i = 0; i < imgs.length; i++) {
+      if (!imgs[i].complete || imgs[i].naturalWidth === 0) fail('image', imgs[i].getAttribute('src'));
+    }
+    out.push('count images ' + imgs.length);
+
+    // links: same-page anchors here, other files by check-book.sh
+    var links = document.querySelectorAll('a[href]'), anchors = 0;
+    for (i = 0; i < links.length; i++) {
+      var href = links[i].getAttribute('href');
+      if (/^[a-z][a-z0-9+.\-]*:/i.test(href)) { out.push('external ' + href); continue; }
+      if (href.charAt(0) === '#') {
+        anchors++;
+        if (href.length < 2 || !document.getElementById(decodeURIComponent(href.slice(1)))) fail('anchor', href);
+      } else {
+        out.push('link ' + href);
+      }
+    }
+    out.push('count anchors ' + anchors);
+    out.push('count links ' + links.length);
+
+    // chunk references: resolved, and pointing at a chunk of that name
+    var refs = document.querySelectorAll('.chunk-ref');
+    for (i = 0; i < refs.length; i++) {
+      var r = refs[i], name = r.getAttribute('data-chunk-name');
+      if (r.classList.contains('chunk-unresolved')) { fail('chunkref', 'unresolved <<' + name + '>>'); continue; }
+      var t = document.getElementById((r.getAttribute('href') || '#').slice(1));
+      if (!t || !t.classList.contains('chunk')) fail('chunkref', '<<' + name + '>> points to no chunk');
+      else if (t.getAttribute('data-chunk-name') !== name) fail('chunkref', '<<' + name + '>> points to chunk ' + t.getAttribute('data-chunk-name'));
+    }
+    var chunks = document.querySelectorAll('.chunk');
+    var meta = function (n) { var m = document.querySelector('meta[name="' + n + '"]'); return m ? m.getAttribute('content') : ''; };
+    out.push('count chunkrefs ' + refs.length + ' ' + meta('book-chunk-refs'));
+    out.push('count chunks ' + chunks.length + ' ' + meta('book-chunks'));
+
+    // math: every $...$ of the source is a laid-out MathML element
+    var maths = document.getElementsByTagName('math');
+    for (i = 0; i < maths.length; i++) {
+      var m = maths[i];
+      if (typeof MathMLElement === 'undefined' || !(m instanceof MathMLElement)) fail('math', 'not MathML: ' + m.textContent);
+      else if (m.getBoundingClientRect().width <= 0) fail('math', 'not laid out: ' + m.textContent);
+    }
+    var spans = document.querySelectorAll('span.math');
+    for (i = 0; i < spans.length; i++) {
+      if (!spans[i].getElementsByTagName('math').length) fail('math', 'not converted: ' + spans[i].textContent);
+    }
+    var walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT, null), node;
+    while ((node = walker.nextNode())) {
+      if (node.nodeValue.indexOf('$') < 0) continue;
+      var p = node.parentNode, skip = false;
+      for (; p && p !== document.body; p = p.parentNode) {
+        if (/^(PRE|CODE|SCRIPT|STYLE|MATH)$/i.test(p.nodeName) || p.id === 'book-check') { skip = true; break; }
+      }
+      if (!skip) fail('math', 'stray $ in text: ' + node.nodeValue.slice(0, 80));
+    }
+    out.push('count math ' + maths.length + ' ' + meta('book-math'));
+
+    var box = document.getElementById('book-check');
+    box.textContent = out.join('\n') + '\ndone\n';
+  }
+  window.addEventListener('load', run);
+}());

@@ -1,0 +1,524 @@
+-- book.lua -- pandoc (2.17) Lua filter that weaves one page of the book.
+--
+-- Support code for the woven book (issue 7): explains no physics.
+--   * Code blocks holding noweb chunks (<<name>>= ... @) become literate
+--     chunks: each is numbered, its name links to the first definition of
+--     that name (noweb concatenates definitions with the same name), each
+--     <<name>> reference inside the code links to that first definition,
+--     and each definition lists where the name is used and where else it is
+--     defined.  A reference to an undefined chunk is marked "unresolved".
+--   * The first level-1 heading becomes the page title.
+--   * Local images are copied into the book (figures/QUALITY/NAME becomes
+--     the book's figures/NAME, taken from book-fig, the figures of the
+--     quality being built) and an SVG beside a PNG is linked under it.
+--   * For chapter pages: a box at the top lists the paper's equation labels
+--     (eq:...) the chapter cites, each linked to its first mention and to its
+--     check rows; the chapter's check rows follow as a table at the end.
+--   * The number of math elements is written into the metadata (book-math)
+--     so the browser check knows how many <math> elements to expect.
+-- Metadata read (strings): book-kind (chapter|index|report), book-source
+-- (the source .md, images are relative to it), book-out (the book folder),
+-- book-fig (figures folder of this quality), book-checks (space-separated
+-- check-table paths).
+
+local stringify = pandoc.utils.stringify
+
+local function meta_string(meta, key)
+  local v = meta[key]
+  if v == nil then return "" end
+  return stringify(v)
+end
+
+local function html_escape(s)
+  return (s:gsub("&", "&amp;"):gsub("<", "&lt;"):gsub(">", "&gt;"):gsub('"', "&quot;"))
+end
+
+local function split_ws(s)
+  local t = {}
+  for w in s:gmatch("%S+") do t[#t + 1] = w end
+  return t
+end
+
+local function file_exists(p)
+  local f = io.open(p, "rb")
+  if f then f:close() return true end
+  return false
+end
+
+local function copy_file(from, to)
+  local f = io.open(from, "rb")
+  if not f then return false end
+  local data = f:read("a")
+  f:close()
+  pandoc.system.make_directory(pandoc.path.directory(to), true)
+  local g = assert(io.open(to, "wb"))
+  g:write(data)
+  g:close()
+  return true
+end
+
+-- A label cited in the text: eq:name (letters, digits, _ - . inside).
+local LABEL = "eq:[%w_%-%.]*[%w]"
+
+local function anchor_id(label)
+  return "cite-" .. label:gsub("[^%w_%-]", "-")
+end
+
+------------------------------------------------------------------ chunks
+-- One parsed chunk definition: name, number, lines (each a list of parts:
+-- {text=...} or {ref=name}).
+
+local function parse_code_line(line)
+  local parts, pos = {}, 1
+  while true do
+    local s, e, name = line:find("<<(.-)>>", pos)
+    if not s then break end
+    if s > 1 and line:sub(s - 1, s - 1) == "@" then
+      -- @<< escapes a literal <<: keep the text without the @
+      parts[#parts + 1] = { text = line:sub(pos, s - 2) .. "<<" }
+      pos = s + 2
+    else
+      if s > pos then parts[#parts + 1] = { text = line:sub(pos, s - 1) } end
+      parts[#parts + 1] = { ref = name }
+      pos = e + 1
+    end
+  end
+  if pos <= #line then parts[#parts + 1] = { text = line:sub(pos) } end
+  return parts
+end
+
+-- Split a code block into chunk definitions; nil when it holds none.
+local function parse_chunks(text)
+  local defs, cur = {}, nil
+  for line in (text .. "\n"):gmatch("(.-)\n") do
+    local name = line:match("^<<(.-)>>=%s*$")
+    if name then
+      cur = { name = name, lines = {} }
+      defs[#defs + 1] = cur
+    elseif line:match("^@%s") or line == "@" then
+      cur = nil
+    elseif cur then
+      cur.lines[#cur.lines + 1] = parse_code_line(line)
+    end
+  end
+  if #defs == 0 then return nil end
+  return defs
+end
+
+-- C-ish highlighting of a text run: comments and string literals.  The
+-- state (inside a /* */ comment) carries across runs and lines.
+local function highlight(s, st)
+  local out, i, n = {}, 1, #s
+  local function emit(cls, txt)
+    if txt == "" then return end
+    if cls then out[#out + 1] = '<span class="' .. cls .. '">' .. html_escape(txt) .. "</span>"
+    else out[#out + 1] = html_escape(txt) end
+  end
+  while i <= n do
+    if st.comment then
+      local e = s:find("*/", i, true)
+      if e then emit("co", s:sub(i, e + 1)); i = e + 2; st.comment = false
+      else emit("co", s:sub(i)); i = n + 1 end
+    else
+      local c1 = s:find("/*", i, true)
+      local c2 = s:find("//", i, true)
+      local q = s:find('"', i, true)
+      local first = math.min(c1 or math.huge, c2 or math.huge, q or math.huge)
+      if first == math.huge then emit(nil, s:sub(i)); i = n + 1
+      else
+        emit(nil, s:sub(i, first - 1))
+        if first == c1 then st.comment = true; i = first
+        elseif first == c2 then emit("co", s:sub(first)); i = n + 1
+        else
+          local j = first + 1
+          while j <= n do
+            local ch = s:sub(j, j)
+            if ch == "\\" then j = j + 2
+            elseif ch == '"' then break
+            else j = j + 1 end
+          end
+          emit("st", s:sub(first, j)); i = j + 1
+        end
+      end
+    end
+  end
+  return table.concat(out)
+end
+
+local function chunk_pass(doc, labels_seen)
+  -- pass 1: number the definitions, find first definitions and uses
+  local blocks = {}        -- code block index -> list of defs
+  local first = {}         -- name -> number of its first definition
+  local all_defs = {}      -- name -> list of numbers
+  local uses = {}          -- name -> list of numbers of chunks using it
+  local count = 0
+  local nrefs, nunres = 0, 0
+  doc.blocks = doc.blocks:walk({
+    CodeBlock = function(cb)
+      local defs = parse_chunks(cb.text)
+      if not defs then return nil end
+      for _, d in ipairs(defs) do
+        count = count + 1
+        d.num = count
+        if not first[d.name] then first[d.name] = count; all_defs[d.name] = {} end
+        table.insert(all_defs[d.name], count)
+      end
+      blocks[#blocks + 1] = defs
+      -- mark the block so pass 2 finds its defs again
+      return pandoc.CodeBlock(cb.text, pandoc.Attr("", { "book-chunk" }, { { "book-chunk-index", tostring(#blocks) } }))
+    end
+  })
+  for _, defs in ipairs(blocks) do
+    for _, d in ipairs(defs) do
+      for _, parts in ipairs(d.lines) do
+        for _, p in ipairs(parts) do
+          if p.ref then
+            uses[p.ref] = uses[p.ref] or {}
+            local u = uses[p.ref]
+            if u[#u] ~= d.num then u[#u + 1] = d.num end
+          end
+        end
+      end
+    end
+  end
+  local name_of = {}
+  for _, defs in ipairs(blocks) do for _, d in ipairs(defs) do name_of[d.num] = d.name end end
+
+  local function chunk_link(num, label)
+    return '<a class="chunk-link" href="#chunk-' .. num .. '">' .. label .. "</a>"
+  end
+
+  -- pass 2: render
+  local function render(d)
+    local h = {}
+    local is_first = first[d.name] == d.num
+    h[#h + 1] = '<div class="chunk" id="chunk-' .. d.num .. '" data-chunk-name="' .. html_escape(d.name) .. '">'
+    h[#h + 1] = '<div class="chunk-head"><span class="chunk-num">' .. d.num .. '</span> '
+      .. '<a class="chunk-name" href="#chunk-' .. first[d.name] .. '">&#x27E8;' .. html_escape(d.name) .. "&#x27E9;</a>"
+      .. (is_first and " &#x2261;" or " +&#x2261;") .. "</div>"
+    local st = { comment = false }
+    local lines = {}
+    for _, parts in ipairs(d.lines) do
+      local l = {}
+      for _, p in ipairs(parts) do
+        if p.ref then
+          nrefs = nrefs + 1
+          local target = first[p.ref]
+          if target then
+            l[#l + 1] = '<a class="chunk-ref" href="#chunk-' .. target .. '" data-chunk-name="' .. html_escape(p.ref) .. '">&#x27E8;'
+              .. html_escape(p.ref) .. ' <span class="chunk-refnum">' .. target .. "</span>&#x27E9;</a>"
+          else
+            nunres = nunres + 1
+            l[#l + 1] = '<span class="chunk-ref chunk-unresolved" data-chunk-name="' .. html_escape(p.ref) .. '" title="no chunk of this name is defined">&#x27E8;'
+              .. html_escape(p.ref) .. " ?&#x27E9;</span>"
+          end
+        else
+          local txt = highlight(p.text, st)
+          -- the first mention of a paper label inside code gets an anchor
+          txt = txt:gsub(LABEL, function(lab)
+            if labels_seen.anchor[lab] then return lab end
+            labels_seen.anchor[lab] = true
+            return '<span class="eq-cite" id="' .. anchor_id(lab) .. '">' .. lab .. "</span>"
+          end)
+          l[#l + 1] = txt
+        end
+      end
+      lines[#lines + 1] = table.concat(l)
+    end
+    h[#h + 1] = '<pre class="chunk-code"><code>' .. table.concat(lines, "\n") .. "</code></pre>"
+    local x = {}
+    local u = uses[d.name]
+    if u and #u > 0 then
+      local links = {}
+      for _, n in ipairs(u) do
+        links[#links + 1] = chunk_link(n, "&#x27E8;" .. html_escape(name_of[n]) .. " " .. n .. "&#x27E9;")
+      end
+      x[#x + 1] = "Used in " .. table.concat(links, ", ") .. "."
+    else
+      x[#x + 1] = 'Root chunk: tangled into the file <code>' .. html_escape(d.name) .. "</code>."
+    end
+    local others = {}
+    for _, n in ipairs(all_defs[d.name]) do
+      if n ~= d.num then others[#others + 1] = chunk_link(n, tostring(n)) end
+    end
+    if #others > 0 then
+      x[#x + 1] = (is_first and "Continued in " or "Also defined in ") .. table.concat(others, ", ") .. "."
+    end
+    h[#h + 1] = '<div class="chunk-xref">' .. table.concat(x, " ") .. "</div></div>"
+    return table.concat(h, "\n")
+  end
+
+  doc.blocks = doc.blocks:walk({
+    CodeBlock = function(cb)
+      local idx = cb.attributes["book-chunk-index"]
+      if not idx then return nil end
+      local out = {}
+      for _, d in ipairs(blocks[tonumber(idx)]) do out[#out + 1] = render(d) end
+      return pandoc.RawBlock("html", table.concat(out, "\n"))
+    end
+  })
+  return count, nrefs, nunres
+end
+
+------------------------------------------------------------------ images
+local function image_pass(doc, source, out, fig)
+  local srcdir = pandoc.path.directory(source)
+  local copied = {}
+  local function place(src)
+    if src:match("^%a[%w+.-]*:") or src:match("^/") then return src, nil end
+    local p = pandoc.path.normalize(pandoc.path.join({ srcdir, src }))
+    local rel = p:match("figures/[^/]+/(.+)$")
+    local from, to
+    if rel and fig ~= "" then
+      from, to = pandoc.path.join({ fig, rel }), "figures/" .. rel
+    else
+      from, to = p, "assets/" .. p:gsub("^[./]*", ""):gsub("/", "_")
+    end
+    if not copied[to] then
+      if not copy_file(from, pandoc.path.join({ out, to })) then
+        io.stderr:write("book.lua: " .. source .. ": image " .. src .. " (" .. from .. ") does not exist\n")
+      end
+      copied[to] = true
+    end
+    local svg_from = from:gsub("%.png$", ".svg")
+    local svg_to = nil
+    if svg_from ~= from and file_exists(svg_from) then
+      svg_to = to:gsub("%.png$", ".svg")
+      if not copied[svg_to] then copy_file(svg_from, pandoc.path.join({ out, svg_to })); copied[svg_to] = true end
+    end
+    return to, svg_to
+  end
+  doc.blocks = doc.blocks:walk({
+    Para = function(para)
+      -- a paragraph holding only an image is a figure: add the SVG link
+      if #para.content == 1 and para.content[1].t == "Image" then
+        local img = para.content[1]
+        local to, svg = place(img.src)
+        img.src = to
+        if svg then
+          return pandoc.Div({ pandoc.Para({ img }),
+            pandoc.Para({ pandoc.Link({ pandoc.Str("Vector version (SVG)") }, svg) }) },
+            pandoc.Attr("", { "book-figure" }))
+        end
+        return pandoc.Div({ pandoc.Para({ img }) }, pandoc.Attr("", { "book-figure" }))
+      end
+      return nil
+    end,
+  })
+  doc.blocks = doc.blocks:walk({
+    Image = function(img)
+      if img.src:match("^figures/") or img.src:match("^assets/") then return nil end
+      img.src = place(img.src)
+      return img
+    end,
+  })
+end
+
+------------------------------------------------------------------ checks
+local function read_checks(paths)
+  local rows = {}
+  for _, p in ipairs(paths) do
+    local f = io.open(p, "r")
+    if not f then
+      io.stderr:write("book.lua: check table " .. p .. " does not exist\n")
+      rows[#rows + 1] = { table = p, missing = true }
+    else
+      for line in f:lines() do
+        if not line:match("^#") and line ~= "" then
+          local c = {}
+          for field in (line .. "\t"):gmatch("(.-)\t") do c[#c + 1] = field end
+          rows[#rows + 1] = { table = pandoc.path.filename(p):gsub("%.tsv$", ""),
+            id = c[1] or "", label = c[2] or "", what = c[3] or "", computed = c[4] or "",
+            reference = c[5] or "", tol = c[6] or "", status = c[7] or "" }
+        end
+      end
+      f:close()
+    end
+  end
+  return rows
+end
+
+local function fmt_num(s)
+  local n = tonumber(s)
+  if n then return string.format("%.10g", n) end
+  return s
+end
+
+local function row_id(r) return "check-" .. r.id:gsub("[^%w_%-%.]", "-") end
+
+local function checks_table(rows)
+  local h = { '<table class="checks">', "<thead><tr><th>check</th><th>paper label</th><th>what</th>"
+    .. "<th>computed</th><th>reference</th><th>tolerance</th><th>status</th></tr></thead><tbody>" }
+  for _, r in ipairs(rows) do
+    if r.missing then
+      h[#h + 1] = '<tr class="status-FAIL"><td colspan="7">check table ' .. html_escape(r.table) .. " is missing</td></tr>"
+    else
+      h[#h + 1] = '<tr class="status-' .. html_escape(r.status) .. '" id="' .. row_id(r) .. '">'
+        .. "<td><code>" .. html_escape(r.id) .. "</code></td><td><code>" .. html_escape(r.label) .. "</code></td>"
+        .. "<td>" .. html_escape(r.what) .. "</td><td class=\"num\">" .. html_escape(fmt_num(r.computed))
+        .. "</td><td class=\"num\">" .. html_escape(fmt_num(r.reference)) .. "</td><td class=\"num\">"
+        .. html_escape(r.tol) .. '</td><td class="status">' .. html_escape(r.status) .. "</td></tr>"
+    end
+  end
+  h[#h + 1] = "</tbody></table>"
+  return table.concat(h, "\n")
+end
+
+local function status_counts(rows)
+  local n = { PASS = 0, FAIL = 0, ERRATUM = 0, INFO = 0 }
+  local total = 0
+  for _, r in ipairs(rows) do
+    if not r.missing then
+      total = total + 1
+      n[r.status] = (n[r.status] or 0) + 1
+    end
+  end
+  return string.format("%d checks: %d PASS, %d ERRATUM, %d INFO, %d FAIL", total, n.PASS, n.ERRATUM, n.INFO, n.FAIL)
+end
+
+------------------------------------------------------------------ labels
+-- The labels in order of first appearance; the first prose mention (an
+-- inline code span or plain text) gets an anchor.
+local function label_pass(doc, seen)
+  local function note(lab)
+    if not seen.set[lab] then seen.set[lab] = true; seen.list[#seen.list + 1] = lab end
+  end
+  -- order of appearance over the whole text, code included
+  doc.blocks:walk({
+    Code = function(c) for lab in c.text:gmatch(LABEL) do note(lab) end end,
+    CodeBlock = function(c) for lab in c.text:gmatch(LABEL) do note(lab) end end,
+    Str = function(s) for lab in s.text:gmatch(LABEL) do note(lab) end end,
+  })
+  doc.blocks = doc.blocks:walk({
+    Code = function(c)
+      local lab = c.text:match("^" .. LABEL .. "$")
+      if lab and not seen.anchor[lab] then
+        seen.anchor[lab] = true
+        c.attr = pandoc.Attr(anchor_id(lab), c.attr.classes, c.attr.attributes)
+        return c
+      end
+    end,
+  })
+end
+
+local function label_box(seen, rows)
+  local by_label = {}
+  for _, r in ipairs(rows) do
+    if not r.missing then
+      for lab in r.label:gmatch(LABEL) do
+        if not by_label[lab] then by_label[lab] = {} end
+        table.insert(by_label[lab], r)
+        if not seen.set[lab] then seen.set[lab] = true; seen.list[#seen.list + 1] = lab end
+      end
+    end
+  end
+  if #seen.list == 0 and #rows == 0 then return nil end
+  local items = {}
+  for _, lab in ipairs(seen.list) do
+    local s = seen.anchor[lab] and ('<a href="#' .. anchor_id(lab) .. '"><code>' .. lab .. "</code></a>")
+      or ("<code>" .. lab .. "</code>")
+    local rs = by_label[lab]
+    if rs then
+      s = s .. ' <a class="eq-checks" href="#' .. row_id(rs[1]) .. '">' .. #rs .. (#rs == 1 and " check" or " checks") .. "</a>"
+    end
+    items[#items + 1] = "<li>" .. s .. "</li>"
+  end
+  local h = { '<nav class="eq-box" aria-label="paper equations">',
+    "<p><strong>Paper equations implemented here</strong> (labels of the paper's LaTeX source):</p>",
+    '<ul class="eq-list">' .. table.concat(items, "\n") .. "</ul>" }
+  if #rows > 0 then
+    h[#h + 1] = '<p class="eq-summary"><a href="#equation-checks">Equation checks</a>: ' .. status_counts(rows) .. ".</p>"
+  end
+  h[#h + 1] = "</nav>"
+  return table.concat(h, "\n")
+end
+
+------------------------------------------------------------------ math
+-- texmath 0.12 (pandoc 2.17) cannot read the old font switches {\rm x},
+-- {\bf x}, {\it x}, ... that GitHub's MathJax accepts: rewrite them as
+-- \mathrm{x}, ... so that they render as MathML too.
+local FONTS = { rm = "mathrm", bf = "mathbf", it = "mathit", sf = "mathsf", tt = "mathtt", cal = "mathcal" }
+local function math_pass(doc)
+  local n = 0
+  doc.blocks = doc.blocks:walk({
+    Math = function(m)
+      local t = m.text:gsub("{\\(%a+)%s+([^{}]*)}", function(f, x)
+        if FONTS[f] then n = n + 1; return "\\" .. FONTS[f] .. "{" .. x .. "}" end
+      end)
+      if t ~= m.text then m.text = t; return m end
+    end,
+  })
+  return n
+end
+
+------------------------------------------------------------------ main
+function Pandoc(doc)
+  local meta = doc.meta
+  local kind = meta_string(meta, "book-kind")
+  local source = meta_string(meta, "book-source")
+  local out = meta_string(meta, "book-out")
+  local fig = meta_string(meta, "book-fig")
+
+  -- the title: the first level-1 heading
+  for i, b in ipairs(doc.blocks) do
+    if b.t == "Header" and b.level == 1 then
+      meta.title = pandoc.MetaInlines(b.content)
+      doc.blocks:remove(i)
+      break
+    end
+  end
+
+  math_pass(doc)
+  local seen = { set = {}, list = {}, anchor = {} }
+  if kind == "chapter" then label_pass(doc, seen) end
+  local nchunks, nrefs, nunres = chunk_pass(doc, seen)
+  image_pass(doc, source, out, fig)
+
+  if kind == "chapter" then
+    local rows = read_checks(split_ws(meta_string(meta, "book-checks")))
+    local box = label_box(seen, rows)
+    if box then doc.blocks:insert(1, pandoc.RawBlock("html", box)) end
+    if #rows > 0 then
+      doc.blocks:insert(pandoc.Header(2, { pandoc.Str("Equation"), pandoc.Space(), pandoc.Str("checks") },
+        pandoc.Attr("equation-checks")))
+      doc.blocks:insert(pandoc.Para({ pandoc.Str("The rows of the check tables of this chapter ("
+        .. status_counts(rows) .. "), as "), pandoc.Code("make check"),
+        pandoc.Str(" reads them; the full report is "), pandoc.Link({ pandoc.Str("paper.md") }, "paper.html"),
+        pandoc.Str(".") }))
+      doc.blocks:insert(pandoc.RawBlock("html", checks_table(rows)))
+    end
+  end
+
+  -- navigation titles are Markdown (a chapter title may hold math)
+  for _, key in ipairs({ "book-prev-title", "book-next-title" }) do
+    local t = meta_string(meta, key)
+    if t ~= "" then
+      local blocks = pandoc.read(t, "markdown").blocks
+      if #blocks > 0 and blocks[1].content then meta[key] = pandoc.MetaInlines(blocks[1].content) end
+    end
+  end
+
+  -- every <math> the page will hold: body, title, navigation (top and bottom)
+  local nmath = 0
+  local function count(m) nmath = nmath + 1 end
+  doc.blocks:walk({ Math = count })
+  local per = 0
+  local function count_meta(key)
+    local v = meta[key]
+    if v and v.t == "MetaInlines" then
+      pandoc.Para(v):walk({ Math = function() per = per + 1 end })
+    end
+  end
+  count_meta("title")
+  local nt = per; per = 0
+  count_meta("book-prev-title"); count_meta("book-next-title")
+  nmath = nmath + nt + 2 * per
+  meta["book-math"] = tostring(nmath)
+  meta["book-chunks"] = tostring(nchunks)
+  meta["book-chunk-refs"] = tostring(nrefs)
+  if nunres > 0 then
+    io.stderr:write(string.format("book.lua: %s: %d unresolved chunk references\n", source, nunres))
+  end
+  doc.meta = meta
+  return doc
+end

@@ -1,0 +1,48 @@
+#!/bin/sh
+# page.sh KIND SOURCE.md OUT.html MANIFEST FIGDIR CHECKDIR QUALITY -- weave one
+# page of the book with pandoc (MathML, template page.html, filter book.lua).
+#   KIND      chapter, index or report
+#   MANIFEST  the table of contents written by manifest.sh: gives the page
+#             order (index, the chapters, the report) for prev/next links
+#             and, for a chapter, the names of its check tables
+#   FIGDIR    the figures of this quality (figures/quick); images are copied
+#             from there into the book folder (the folder of OUT.html)
+#   CHECKDIR  the check tables of this quality (data/quick/checks)
+# Writes OUT.html atomically.  Support code for the woven book.
+set -eu
+[ $# -eq 7 ] || { echo "usage: $0 KIND SOURCE.md OUT.html MANIFEST FIGDIR CHECKDIR QUALITY" >&2; exit 2; }
+kind=$1 src=$2 out=$3 manifest=$4 fig=$5 checkdir=$6 quality=$7
+here=$(dirname "$0")
+slug=$(basename "$out" .html)
+book=$(dirname "$out")
+rev=$(git describe --always --dirty 2>/dev/null || echo unknown)
+
+# The reading order: index, chapters in file order, the report.
+order=$( { printf 'index\tContents\n'; cut -f1,2 "$manifest"; printf 'paper\tReproduction report\n'; } )
+nav=$(printf '%s\n' "$order" | awk -F '\t' -v s="$slug" '
+  { slug[NR] = $1; title[NR] = $2; if ($1 == s) at = NR }
+  END { if (!at) exit 1
+        if (at > 1) printf "%s\t%s\n", slug[at - 1], title[at - 1]; else printf "\t\n"
+        if (at < NR) printf "%s\t%s\n", slug[at + 1], title[at + 1]; else printf "\t\n" }') \
+  || { echo "$0: page $slug is not in $manifest" >&2; exit 1; }
+prev=$(printf '%s\n' "$nav" | sed -n 1p | cut -f1)
+prev_title=$(printf '%s\n' "$nav" | sed -n 1p | cut -f2)
+next=$(printf '%s\n' "$nav" | sed -n 2p | cut -f1)
+next_title=$(printf '%s\n' "$nav" | sed -n 2p | cut -f2)
+
+checks=""
+if [ "$kind" = chapter ]; then
+  for t in $(awk -F '\t' -v s="$slug" '$1 == s { print $4 }' "$manifest"); do
+    checks="$checks $checkdir/$t.tsv"
+  done
+fi
+
+set -- --from markdown --to html5 --mathml --standalone \
+  --template "$here/page.html" --lua-filter "$here/book.lua" \
+  -M book-kind="$kind" -M book-source="$src" -M book-out="$book" -M book-fig="$fig" \
+  -M book-checks="$checks" -M book-quality="$quality" -M book-rev="$rev"
+[ -z "$prev" ] || set -- "$@" -M book-prev="$prev.html" -M book-prev-title="$prev_title"
+[ -z "$next" ] || set -- "$@" -M book-next="$next.html" -M book-next-title="$next_title"
+mkdir -p "$book"
+pandoc "$@" "$src" -o "$out.tmp"
+mv "$out.tmp" "$out"
