@@ -23,6 +23,7 @@ BOOK_ASSETS := $(BOOK)/book.css $(BOOK)/book-check.js
 # word: the Makefile's foreach splits entries at spaces) and the pages from
 # its manifest.
 export WB_BOOK := $(BOOK)
+export WB_FIG := $(FIG)
 BOOK_CHECK := src/book/check-book.sh
 
 .PHONY: book check-book
@@ -58,7 +59,10 @@ $(BOOK_ASSETS): $(BOOK)/%: src/book/%
 
 # The browser check: make check builds the book first, then runs it with
 # the other TAP commands.
+# test-book.sh tests the machinery itself on fixture chapters, a good one
+# and one with a defect of each kind the browser check must catch.
 check: book
-CHECK_TAP += $(BOOK_CHECK)
-check-book: book
+CHECK_TAP += $(BOOK_CHECK) src/book/test-book.sh
+check-book: book figures
 	@$(BOOK_CHECK)
+	@src/book/test-book.sh

@@ -50,8 +50,12 @@ local function copy_file(from, to)
   if not f then return false end
   local data = f:read("a")
   f:close()
-  pandoc.system.make_directory(pandoc.path.directory(to), true)
-  local g = assert(io.open(to, "wb"))
+  local g = io.open(to, "wb")
+  if not g then -- pandoc 2.17 has no make_directory: the shell's mkdir
+    local dir = pandoc.path.directory(to)
+    os.execute("mkdir -p '" .. dir:gsub("'", "'\\''") .. "'")
+    g = assert(io.open(to, "wb"))
+  end
   g:write(data)
   g:close()
   return true
@@ -70,20 +74,24 @@ end
 
 local function parse_code_line(line)
   local parts, pos = {}, 1
+  local function add_text(t)
+    local last = parts[#parts]
+    if last and last.text then last.text = last.text .. t else parts[#parts + 1] = { text = t } end
+  end
   while true do
     local s, e, name = line:find("<<(.-)>>", pos)
     if not s then break end
     if s > 1 and line:sub(s - 1, s - 1) == "@" then
       -- @<< escapes a literal <<: keep the text without the @
-      parts[#parts + 1] = { text = line:sub(pos, s - 2) .. "<<" }
+      add_text(line:sub(pos, s - 2) .. "<<")
       pos = s + 2
     else
-      if s > pos then parts[#parts + 1] = { text = line:sub(pos, s - 1) } end
+      if s > pos then add_text(line:sub(pos, s - 1)) end
       parts[#parts + 1] = { ref = name }
       pos = e + 1
     end
   end
-  if pos <= #line then parts[#parts + 1] = { text = line:sub(pos) } end
+  if pos <= #line then add_text(line:sub(pos)) end
   return parts
 end
 
@@ -460,8 +468,10 @@ function Pandoc(doc)
   local fig = meta_string(meta, "book-fig")
 
   -- the title: the first level-1 heading
+  local title_inlines = nil
   for i, b in ipairs(doc.blocks) do
     if b.t == "Header" and b.level == 1 then
+      title_inlines = b.content
       meta.title = pandoc.MetaInlines(b.content)
       doc.blocks:remove(i)
       break
@@ -489,30 +499,23 @@ function Pandoc(doc)
     end
   end
 
-  -- navigation titles are Markdown (a chapter title may hold math)
-  for _, key in ipairs({ "book-prev-title", "book-next-title" }) do
-    local t = meta_string(meta, key)
-    if t ~= "" then
-      local blocks = pandoc.read(t, "markdown").blocks
-      if #blocks > 0 and blocks[1].content then meta[key] = pandoc.MetaInlines(blocks[1].content) end
-    end
-  end
-
   -- every <math> the page will hold: body, title, navigation (top and bottom)
   local nmath = 0
   local function count(m) nmath = nmath + 1 end
   doc.blocks:walk({ Math = count })
-  local per = 0
-  local function count_meta(key)
-    local v = meta[key]
-    if v and v.t == "MetaInlines" then
-      pandoc.Para(v):walk({ Math = function() per = per + 1 end })
+  if title_inlines then pandoc.Para(title_inlines):walk({ Math = count }) end
+  -- navigation titles are Markdown (a chapter title may hold math); each
+  -- is shown twice, above and below the page
+  for _, key in ipairs({ "book-prev-title", "book-next-title" }) do
+    local t = meta_string(meta, key)
+    if t ~= "" then
+      local blocks = pandoc.read(t, "markdown").blocks
+      if #blocks > 0 and blocks[1].content then
+        meta[key] = pandoc.MetaInlines(blocks[1].content)
+        pandoc.Para(blocks[1].content):walk({ Math = function() nmath = nmath + 2 end })
+      end
     end
   end
-  count_meta("title")
-  local nt = per; per = 0
-  count_meta("book-prev-title"); count_meta("book-next-title")
-  nmath = nmath + nt + 2 * per
   meta["book-math"] = tostring(nmath)
   meta["book-chunks"] = tostring(nchunks)
   meta["book-chunk-refs"] = tostring(nrefs)

@@ -1,0 +1,126 @@
+#!/bin/sh
+# test-book.sh [FIGDIR] -- TAP lines: tests of the book machinery itself on
+# two fixture chapters woven into a scratch book (under $WB_BOOK/../book-test,
+# default build/book-test): a good one, which must pass every check of
+# check-book.sh in headless Chromium, and a bad one with one defect of each
+# kind the browser check must catch (a missing image, a dangling anchor, a
+# link to a missing page, an unresolved chunk reference, math pandoc cannot
+# convert).  Also checks the manifest (the one-line summary from the first
+# italic paragraph, the check tables from the chapter's .mk), the chunk
+# cross-references of a repeated chunk name, and the figure copy with its
+# SVG link.  FIGDIR (default figures/quick, from WB_FIG) must hold
+# hcs_cooling.png and .svg.  Support code for the woven book.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+fig=${1:-${WB_FIG:-figures/quick}}
+book=${WB_BOOK:-build/book}
+t=$(dirname "$book")/book-test
+n=0
+ok() { n=$((n + 1)); echo "ok $n - book-test: $1"; }
+bad() { n=$((n + 1)); echo "not ok $n - book-test: $1"; }
+expect() { # expect DESCRIPTION COMMAND...: ok when the command succeeds
+  d=$1; shift
+  if "$@" > /dev/null 2>&1; then ok "$d"; else bad "$d"; fi
+}
+
+rm -rf "$t" && mkdir -p "$t/chapters" "$t/checks" "$t/book"
+cat > "$t/chapters/01-good.md" <<'EOF'
+# Fixture 1 — a good chapter with $x^2$ in its title
+
+Not this paragraph.
+
+*The one-line summary, cites `eq:km` and $\zeta_0$,
+over two lines.*
+
+The rate $\zeta_0$ of Eq. `eq:km` and $$a_2 = \frac{1}{2}.$$
+
+![A figure of the fixture](../figures/quick/hcs_cooling.png)
+
+```c
+<<fixture.c>>=
+/* the file: eq:lam4 */
+<<compute the rate>>
+<<compute the rate>>
+@
+```
+
+```c
+<<compute the rate>>=
+double r = 1.0; /* first part */
+@
+```
+
+```c
+<<compute the rate>>=
+r *= 2.0; /* "second" part, @<<not a reference>> */
+@
+```
+EOF
+printf 'CHECKS += $(DATA)/checks/fixture.tsv\n' > "$t/chapters/01-good.mk"
+printf '# fixture\nfix.one\teq:km\tone row\t1\t1\t1e-12\tPASS\nfix.two\teq:km\ttwo rows\t2\t1\t1e-12\tERRATUM\n' \
+  > "$t/checks/fixture.tsv"
+cat > "$t/chapters/02-bad.md" <<'EOF'
+# Fixture 2 — a bad chapter
+
+*One of each defect.*
+
+![missing](../figures/quick/no_such_figure.png)
+
+A [dangling anchor](#nowhere), a [missing page](no-such-page.html), a
+[missing fragment](01-good.html#no-such-id) and math $a \over b$.
+
+```c
+<<bad.c>>=
+<<a chunk nobody defines>>
+@
+```
+EOF
+
+"$here/manifest.sh" "$t/chapters/01-good.md" "$t/chapters/02-bad.md" > "$t/book/manifest.tsv"
+line=$(awk -F '\t' '$1 == "01-good" { print $3 }' "$t/book/manifest.tsv")
+checks=$(awk -F '\t' '$1 == "01-good" { print $4 }' "$t/book/manifest.tsv")
+expect "manifest: the line is the first italic paragraph" \
+  test "$line" = 'The one-line summary, cites `eq:km` and $\zeta_0$, over two lines.'
+expect "manifest: the check tables come from the chapter's .mk" test "$checks" = fixture
+expect "manifest: a chapter without italic paragraph or .mk gets its title" \
+  test "$(awk -F '\t' '$1 == "02-bad" { print $3 "|" $4 }' "$t/book/manifest.tsv")" = "One of each defect.|"
+
+for c in 01-good 02-bad; do
+  "$here/page.sh" chapter "$t/chapters/$c.md" "$t/book/$c.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick \
+    2> "$t/$c.pandoc.log" || bad "page.sh $c failed (see $t/$c.pandoc.log)"
+done
+"$here/index.sh" "$t/book/manifest.tsv" quick "$t/checks/fixture.tsv" > "$t/index.md"
+"$here/page.sh" index "$t/index.md" "$t/book/index.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
+"$here/../report.sh" quick "$t/checks/fixture.tsv" > "$t/paper.md"
+"$here/page.sh" report "$t/paper.md" "$t/book/paper.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
+cp "$here/book.css" "$here/book-check.js" "$t/book/"
+
+g=$t/book/01-good.html
+expect "the figure is copied into the book" test -s "$t/book/figures/hcs_cooling.png"
+expect "the SVG is copied and linked under the figure" grep -q 'href="figures/hcs_cooling.svg"' "$g"
+expect "a repeated chunk name: the first definition lists the continuation" grep -q 'Continued in <a class="chunk-link" href="#chunk-3">3</a>' "$g"
+expect "a repeated chunk name: the continuation is marked +≡ and links to the first" \
+  grep -q 'href="#chunk-2">&#x27E8;compute the rate&#x27E9;</a> +&#x2261;' "$g"
+expect "a chunk used twice by one chunk lists that user once" grep -q 'Used in <a class="chunk-link" href="#chunk-1">&#x27E8;fixture.c 1&#x27E9;</a>\.' "$g"
+expect "@<< is a literal <<, not a reference" grep -q '&lt;&lt;not a reference&gt;&gt;' "$g"
+expect "the equation box lists eq:km with its 2 check rows" grep -q 'eq:km</code></a> <a class="eq-checks" href="#check-fix.one">2 checks' "$g"
+expect "the equation box lists a label cited only in code" grep -q '<code>eq:lam4</code>' "$g"
+expect "the check rows appear as a table" grep -q '<tr class="status-ERRATUM" id="check-fix.two">' "$g"
+
+out=$("$here/check-book.sh" "$t/book" "$t/book/index.html" "$g" "$t/book/02-bad.html" "$t/book/paper.html")
+printf '%s\n' "$out" > "$t/check-book.tap"
+good=$(printf '%s\n' "$out" | grep ' 01-good.html: ' || true)
+expect "the good chapter passes every browser check" sh -c '! printf "%s\n" "$1" | grep -q "^not ok" && printf "%s\n" "$1" | grep -q "^ok"' - "$good"
+expect "the good chapter: its image loads" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book 01-good.html: 1 images load"' - "$good"
+expect "the good chapter: title math counts (MathML in title and nav)" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book 01-good.html: [0-9]* MathML elements render"' - "$good"
+caught() { # caught DESCRIPTION PATTERN
+  if printf '%s\n' "$out" | grep -q "^not ok - book 02-bad.html: .*$2"; then ok "caught: $1"; else bad "not caught: $1"; fi
+}
+caught "a missing image" "image: .*no_such_figure.png"
+caught "a dangling same-page anchor" "broken anchor #nowhere"
+caught "a link to a missing page" "broken link no-such-page.html(no-file)"
+caught "a link to a missing fragment of another page" "broken link 01-good.html#no-such-id(no-id)"
+caught "an unresolved chunk reference" "unresolved <<a chunk nobody defines>>"
+caught "math pandoc could not convert" "math: not converted"
+caught "fewer <math> elements than the source has math" "<math> elements in the browser"
+expect "the index is checked and reaches every page" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book: every page is reachable"' - "$out"
