@@ -355,17 +355,20 @@ end
 local function row_id(r) return "check-" .. r.id:gsub("[^%w_%-%.]", "-") end
 
 local function checks_table(rows)
-  local h = { '<table class="checks">', "<thead><tr><th>check</th><th>paper label</th><th>what</th>"
-    .. "<th>computed</th><th>reference</th><th>tolerance</th><th>status</th></tr></thead><tbody>" }
+  local h = { '<table class="checks">', "<thead><tr><th>status</th><th>check</th><th>paper label</th><th>what</th>"
+    .. '<th class="num">computed</th><th class="num">reference</th><th class="num">tolerance</th></tr></thead><tbody>' }
+  -- long check ids may break after their dots
+  local function breakable(id) return (html_escape(id):gsub("%.", ".<wbr>")) end
   for _, r in ipairs(rows) do
     if r.missing then
-      h[#h + 1] = '<tr class="status-FAIL"><td colspan="7">check table ' .. html_escape(r.table) .. " is missing</td></tr>"
+      h[#h + 1] = '<tr class="status-FAIL"><td class="status">FAIL</td><td colspan="6">check table ' .. html_escape(r.table) .. " is missing</td></tr>"
     else
       h[#h + 1] = '<tr class="status-' .. html_escape(r.status) .. '" id="' .. row_id(r) .. '">'
-        .. "<td><code>" .. html_escape(r.id) .. "</code></td><td><code>" .. html_escape(r.label) .. "</code></td>"
+        .. '<td class="status">' .. html_escape(r.status) .. "</td>"
+        .. "<td><code>" .. breakable(r.id) .. "</code></td><td><code>" .. html_escape(r.label) .. "</code></td>"
         .. "<td>" .. html_escape(r.what) .. "</td><td class=\"num\">" .. html_escape(fmt_num(r.computed))
         .. "</td><td class=\"num\">" .. html_escape(fmt_num(r.reference)) .. "</td><td class=\"num\">"
-        .. html_escape(r.tol) .. '</td><td class="status">' .. html_escape(r.status) .. "</td></tr>"
+        .. html_escape(r.tol) .. "</td></tr>"
     end
   end
   h[#h + 1] = "</tbody></table>"
@@ -446,6 +449,49 @@ end
 -- {\bf x}, {\it x}, ... that GitHub's MathJax accepts: rewrite them as
 -- \mathrm{x}, ... so that they render as MathML too.
 local FONTS = { rm = "mathrm", bf = "mathbf", it = "mathit", sf = "mathsf", tt = "mathtt", cal = "mathcal" }
+-- texmath 0.12 also makes every bare ( ) a stretchy fence, so that Chromium
+-- stretches the parentheses of Gamma(d/2) over a neighbouring fraction or
+-- exponent.  TeX's bare parentheses do not stretch: write them as {(} {)},
+-- which texmath emits with stretchy="false"; \left( \right) \bigl( ...
+-- keep their meaning, and text arguments (\text{...}) are left alone.
+local SIZED = { left = 1, right = 1, middle = 1, big = 1, Big = 1, bigg = 1, Bigg = 1,
+  bigl = 1, bigr = 1, Bigl = 1, Bigr = 1, biggl = 1, biggr = 1, Biggl = 1, Biggr = 1 }
+local TEXT = { text = 1, textrm = 1, textit = 1, textbf = 1, mbox = 1, mathrm = 1, operatorname = 1 }
+local function unfence(t)
+  local out, i, n = {}, 1, #t
+  while i <= n do
+    local c = t:sub(i, i)
+    if c == "\\" then
+      local cmd = t:match("^\\(%a+)", i)
+      if cmd then
+        local j = i + #cmd + 1
+        local k = t:match("^%s*()", j)
+        local nxt = t:sub(k, k)
+        if SIZED[cmd] and (nxt == "(" or nxt == ")") then
+          out[#out + 1] = t:sub(i, k); i = k + 1
+        elseif TEXT[cmd] and nxt == "{" then
+          local depth, e = 0, k
+          while e <= n do
+            local ch = t:sub(e, e)
+            if ch == "{" then depth = depth + 1 elseif ch == "}" then depth = depth - 1; if depth == 0 then break end end
+            e = e + 1
+          end
+          out[#out + 1] = t:sub(i, e); i = e + 1
+        else
+          out[#out + 1] = t:sub(i, j - 1); i = j
+        end
+      else
+        out[#out + 1] = t:sub(i, i + 1); i = i + 2
+      end
+    elseif c == "(" or c == ")" then
+      out[#out + 1] = "{" .. c .. "}"; i = i + 1
+    else
+      out[#out + 1] = c; i = i + 1
+    end
+  end
+  return table.concat(out)
+end
+
 local function math_pass(doc)
   local n = 0
   doc.blocks = doc.blocks:walk({
@@ -453,6 +499,7 @@ local function math_pass(doc)
       local t = m.text:gsub("{\\(%a+)%s+([^{}]*)}", function(f, x)
         if FONTS[f] then n = n + 1; return "\\" .. FONTS[f] .. "{" .. x .. "}" end
       end)
+      t = unfence(t)
       if t ~= m.text then m.text = t; return m end
     end,
   })
