@@ -6,7 +6,7 @@
  *   fail KIND DETAIL          a failure (missing image, dangling anchor, ...)
  *   link HREF                 a relative link to another file, checked by
  *                             check-book.sh against the files and their DOMs
- *   external HREF             a link off the site (the book is offline)
+ *   external HREF             a link off the site (counted, not followed)
  * Support code for the woven book: explains no physics. */
 (function () {
   'use strict';
@@ -36,6 +36,16 @@
     }
     out.push('count anchors ' + anchors);
     out.push('count links ' + links.length);
+
+    // resources: an offline book loads nothing from the network
+    var res = document.querySelectorAll('img[src], script[src], link[href], iframe[src], source[src], video[src], audio[src]');
+    for (i = 0; i < res.length; i++) {
+      var u = res[i].getAttribute('src') || res[i].getAttribute('href');
+      if (/^[a-z][a-z0-9+.\-]*:/i.test(u) && !/^data:/i.test(u)) fail('resource', u);
+    }
+    // book.css sets --book-css on :root: it loaded and applies
+    if (getComputedStyle(document.documentElement).getPropertyValue('--book-css').trim() !== '1') fail('resource', 'book.css did not load');
+    out.push('count resources ' + res.length);
 
     // chunk references: resolved, and pointing at a chunk of that name
     var refs = document.querySelectorAll('.chunk-ref');

@@ -435,7 +435,7 @@ local function label_box(seen, rows)
     items[#items + 1] = "<li>" .. s .. "</li>"
   end
   local h = { '<nav class="eq-box" aria-label="paper equations">',
-    "<p><strong>Paper equations implemented here</strong> (labels of the paper's LaTeX source):</p>",
+    "<p><strong>Paper equations cited in this chapter</strong> (labels of the paper's LaTeX source; each links to its first mention, and to its check rows):</p>",
     '<ul class="eq-list">' .. table.concat(items, "\n") .. "</ul>" }
   if #rows > 0 then
     h[#h + 1] = '<p class="eq-summary"><a href="#equation-checks">Equation checks</a>: ' .. status_counts(rows) .. ".</p>"

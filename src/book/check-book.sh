@@ -13,6 +13,7 @@
 #   - math that did not render: fewer <math> elements than the Math elements
 #     of the source, one that is not a laid-out MathMLElement, a math span
 #     pandoc could not convert, or a "$" left in the prose;
+#   - a resource (image, script, style sheet) loaded from off the site;
 #   - a page the self-check did not run on, a missing screenshot, a page not
 #     reachable from index.html by links.
 # BOOKDIR defaults to $WB_BOOK (set by mk/book.mk), else build/book; the
@@ -129,8 +130,8 @@ for p in "$@"; do
     [ -z "$bad" ] || printf '%s\n' "$bad" | while IFS= read -r b; do echo "not ok - book $name.html: broken anchor $b"; done
     for b in $broken; do echo "not ok - book $name.html: broken link $b"; done
   fi
-  ext=$(awk '$1 == "external" { print $2 }' "$f" | tr '\n' ' ')
-  if [ -n "$ext" ]; then echo "not ok - book $name.html: links off the offline site: $ext"; fi
+  ne=$(awk '$1 == "external"' "$f" | wc -l | tr -d ' ')
+  report resource "$(count resources 3) resources (images, scripts, styles) load from the book itself; $ne links off-site, not followed"
 
   r=$(count chunkrefs 3); re=$(count chunkrefs 4)
   c=$(count chunks 3); ce=$(count chunks 4)

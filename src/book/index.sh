@@ -9,7 +9,6 @@ set -eu
 [ $# -ge 2 ] || { echo "usage: $0 MANIFEST QUALITY [TABLE.tsv...]" >&2; exit 2; }
 manifest=$1 quality=$2; shift 2
 here=$(dirname "$0")
-rev=$(git describe --always --dirty 2>/dev/null || echo unknown)
 mdcell() { sed 's/|/\\|/g'; }
 
 echo "# hcs-workbench: the woven book"
@@ -24,22 +23,23 @@ echo "Then the [reproduction report](paper.html) (\`paper.md\`): every check row
 echo
 echo "## Reproduction status"
 echo
-echo "Rows of the equation-check tables in \`data/$quality/checks/\` (quality \`$quality\`, revision \`$rev\`), as \`make check\` reads them."
+echo "Rows of the equation-check tables in \`data/$quality/checks/\` (quality \`$quality\`; the revision is the one of the program that wrote the table), as \`make check\` reads them."
 echo "**PASS** agrees with the reference within the tolerance; **FAIL** does not; **ERRATUM** the paper's printed form disagrees with the reference; **INFO** a measured number."
 echo
-echo "| check table | chapter | PASS | FAIL | ERRATUM | INFO | rows |"
-echo "|------------|--------------------------------|------:|------:|------:|------:|------:|"
+echo "| check table | chapter | revision | PASS | FAIL | ERRATUM | INFO | rows |"
+echo "|----------|------------------------------|-------|-----:|-----:|-----:|-----:|-----:|"
 for t in "$@"; do
   name=$(basename "$t" .tsv)
   chapter=$(awk -F '\t' -v n="$name" '{ k = split($4, c, " "); for (i = 1; i <= k; i++) if (c[i] == n) { printf "[%s](%s.html)", $2, $1; exit } }' "$manifest" | mdcell)
   if [ -s "$t" ]; then
-    awk -F '\t' -v name="$name" -v ch="$chapter" '/^#/ || $0 == "" { next } { n[$7]++; total++ }
-      END { printf "| [`%s`](paper.html#%s) | %s | %d | %d | %d | %d | %d |\n", name, name, ch, n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$t"
+    awk -F '\t' -v name="$name" -v ch="$chapter" '/^# revision:/ { rev = $0; sub(/^# revision: */, "", rev) }
+      /^#/ || $0 == "" { next } { n[$7]++; total++ }
+      END { printf "| [`%s`](paper.html#%s) | %s | `%s` | %d | %d | %d | %d | %d |\n", name, name, ch, rev, n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$t"
   else
-    printf '| `%s` | %s | missing | | | | |\n' "$name" "$chapter"
+    printf '| `%s` | %s | | missing | | | | |\n' "$name" "$chapter"
   fi
 done
 if [ $# -gt 1 ]; then
   awk -F '\t' '/^#/ || $0 == "" { next } { n[$7]++; total++ }
-    END { printf "| **all** | | %d | %d | %d | %d | %d |\n", n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$@"
+    END { printf "| **all** | | | %d | %d | %d | %d | %d |\n", n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$@"
 fi

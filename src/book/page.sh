@@ -15,7 +15,6 @@ kind=$1 src=$2 out=$3 manifest=$4 fig=$5 checkdir=$6 quality=$7
 here=$(dirname "$0")
 slug=$(basename "$out" .html)
 book=$(dirname "$out")
-rev=$(git describe --always --dirty 2>/dev/null || echo unknown)
 
 # The reading order: index, chapters in file order, the report.
 order=$( { printf 'index\tContents\n'; cut -f1,2 "$manifest"; printf 'paper\tReproduction report\n'; } )
@@ -40,7 +39,7 @@ fi
 set -- --from markdown --to html5 --mathml --standalone \
   --template "$here/page.html" --lua-filter "$here/book.lua" \
   -M book-kind="$kind" -M book-source="$src" -M book-out="$book" -M book-fig="$fig" \
-  -M book-checks="$checks" -M book-quality="$quality" -M book-rev="$rev"
+  -M book-checks="$checks" -M book-quality="$quality"
 [ -z "$prev" ] || set -- "$@" -M book-prev="$prev.html" -M book-prev-title="$prev_title"
 [ -z "$next" ] || set -- "$@" -M book-next="$next.html" -M book-next-title="$next_title"
 mkdir -p "$book"
