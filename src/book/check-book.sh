@@ -57,6 +57,7 @@ if [ $# -eq 0 ]; then
     echo "not ok - book: no $book/manifest.tsv (run make book)"
     exit 0
   fi
+  # shellcheck disable=SC2046 # slugs are file names without spaces
   set -- "$book/index.html" $(cut -f1 "$book/manifest.tsv" | sed "s|^|$book/|; s|\$|.html|") "$book/paper.html"
 fi
 domdir=$(dirname "$book")/book-check
@@ -92,7 +93,7 @@ for p in "$@"; do
     continue
   fi
   findings "$dom" > "$f"
-  if ! grep -qx done "$f"; then
+  if ! grep -qx 'done' "$f"; then
     echo "not ok - book $name.html: the self-check (book-check.js) did not run"
     continue
   fi
@@ -120,7 +121,7 @@ for p in "$@"; do
     if [ -n "$frag" ]; then
       tdom=$domdir/$(basename "$file" .html).html
       [ -s "$tdom" ] || tdom=$target
-      grep -q "id=\"$frag\"" "$tdom" || broken="$broken $href(no-id)"
+      grep -qF "id=\"$frag\"" "$tdom" || broken="$broken $href(no-id)"
     fi
   done
   bad=$(fails anchor)
