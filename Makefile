@@ -7,6 +7,7 @@
 #   make check      every test, ending with "N passed, N failed" (SAN=1: sanitizers)
 #   make report     collect the check tables into paper.md
 #   make chapters   weave each chapter into a self-contained HTML page
+#   make book       weave every chapter and the report into one offline site (build/book)
 #   make bench      benchmarks (speed is measured here, never in a test)
 #   make deps       install the Debian packages the workbench needs
 #   make clean      remove build/, data/quick and figures/quick (never paper data)
@@ -135,7 +136,8 @@ all: $(PROGRAMS) $(TESTS)
 # data and the gnuplot script; gnuplot draws both formats.
 FIGURES :=
 CHECKS :=
-# Extra test commands, each writing TAP lines on stdout (run by make check).
+# Extra test commands (executables, no arguments; settings by exported
+# variables), each writing TAP lines on stdout (run by make check).
 CHECK_TAP := tests/test-lint.sh
 include $(wildcard chapters/*.mk)
 # Workbench-wide parts that are not chapters (the woven book, ...).
@@ -169,7 +171,12 @@ check: deps all figures
 	@src/check-figures.sh $(FIGURES) > $(TAP)/figures.tap || true
 	@src/check-answers.sh $(B)/bin $(wildcard instructor/*.tsv) > $(TAP)/answers.tap || true
 	@src/check-prose.sh $(DATA)/checks $(CHAPTERS) > $(TAP)/prose.tap || true
-	@$(foreach c,$(CHECK_TAP),$(c) > $(TAP)/$(notdir $(firstword $(c))).tap || true;)
+	@for c in $(CHECK_TAP); do \
+	  n=$$(basename $$c); rc=0; $$c > $(TAP)/$$n.tap 2> $(TAP)/$$n.err || rc=$$?; \
+	  if [ $$rc != 0 ] && ! grep -q "^not ok" $(TAP)/$$n.tap; then \
+	    echo "not ok - $$n exited with status $$rc (see $(TAP)/$$n.err)" >> $(TAP)/$$n.tap; fi; \
+	  if ! grep -q "^ok\|^not ok" $(TAP)/$$n.tap; then echo "not ok - $$n printed no test line" >> $(TAP)/$$n.tap; fi; \
+	done
 	@grep -h '^not ok' $(TAP)/*.tap || true
 	@cat $(TAP)/*.tap | awk '/^ok /{p++} /^not ok /{f++} END{printf "%d passed, %d failed\n", p, f; exit (f > 0 || p == 0)}'
 

@@ -43,9 +43,9 @@ $(BOOK)/src/index.md: $(BOOK)/manifest.tsv $(CHECKS) $(BOOK_TOOLS)
 	src/book/index.sh $(BOOK)/manifest.tsv $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
 
 # The report, woven from the same source as paper.md (make report).
-$(BOOK)/src/paper.md: $(CHECKS) src/report.sh
+$(BOOK)/src/paper.md: $(CHECKS) $(FIGURES) src/report.sh
 	@mkdir -p $(@D)
-	src/report.sh $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
+	src/report.sh $(QUALITY) "$(FIGURES)" $(CHECKS) > $@.tmp && mv $@.tmp $@
 
 $(BOOK)/index.html: $(BOOK)/src/index.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
 	src/book/page.sh index $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)

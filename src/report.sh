@@ -24,12 +24,14 @@ for t in "$@"; do
   echo
   echo "| check | paper label | what | computed | reference | tolerance | status |"
   echo "|---|---|---|---|---|---|---|"
-  awk -F '\t' '/^#/ { next } { printf "| %s | `%s` | %s | %.10g | %.10g | %s | %s |\n", $1, $2, $3, $4, $5, $6, ($7 == "PASS" ? $7 : "**" $7 "**") }' "$t"
+  awk -F '\t' 'function md(s) { gsub(/[][\\`*_^~<>$|]/, "\\\\&", s); return s }
+    /^#/ { next } { printf "| %s | `%s` | %s | %.10g | %.10g | %s | %s |\n", $1, $2, md($3), $4, $5, $6, ($7 == "PASS" ? $7 : "**" $7 "**") }' "$t"
   echo
 done
 echo "## Errata"
 echo
-awk -F '\t' '/^#/ { next } $7 == "ERRATUM" { printf "- `%s` (%s): %s -- printed form gives %.10g, the reference %.10g.\n", $2, $1, $3, $4, $5 }' "$@"
+awk -F '\t' 'function md(s) { gsub(/[][\\`*_^~<>$|]/, "\\\\&", s); return s }
+  /^#/ { next } $7 == "ERRATUM" { printf "- `%s` (%s): %s -- printed form gives %.10g, the reference %.10g.\n", $2, $1, md($3), $4, $5 }' "$@"
 echo
 echo "## Figures"
 echo
