@@ -1,8 +1,11 @@
 /* wb_cmd.c -- see wb_cmd.h.  Support code: explains no physics. */
+#define _POSIX_C_SOURCE 200809L
 #include "wb_cmd.h"
+#include "wb_check.h"
 
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 int wb_cmd_dispatch(const char *prog, const char *purpose, const wb_cmd *cmds, size_t n,
                     int (*fallback)(int, char **), int argc, char **argv)
@@ -19,10 +22,16 @@ int wb_cmd_dispatch(const char *prog, const char *purpose, const wb_cmd *cmds, s
         printf("%s %s\n", prog, wb_revision);
         return 0;
     }
-    if (argc >= 2 && strcmp(argv[1], "--help") == 0 && !fallback) {
-        printf("usage: %s SUBCOMMAND [OPTIONS]   (%s SUBCOMMAND --help for its options)\n\n%s\n\n", prog, prog, purpose);
+    if (argc >= 2 && strcmp(argv[1], "--help") == 0) {
+        if (fallback) {
+            printf("subcommands (%s SUBCOMMAND --help for their options):\n", prog);
+        } else {
+            printf("usage: %s SUBCOMMAND [OPTIONS]   (%s SUBCOMMAND --help for its options)\n\n%s\n\n", prog, prog, purpose);
+        }
         for (size_t i = 0; i < n; i++) printf("  %-13s %s\n", cmds[i].name, cmds[i].what);
-        return 0;
+        if (!fallback) return 0;
+        printf("\n");
+        fflush(stdout);
     }
     if (fallback && (argc < 2 || argv[1][0] == '-')) return fallback(argc, argv);
     fprintf(stderr, "%s: a subcommand is missing (see %s --help)\n", prog, prog);
@@ -40,4 +49,25 @@ int wb_cmd_commit(wb_data *f, wb_gp *g)
     int rc = wb_data_commit(f) ? 1 : 0;
     if (g && wb_gp_commit(g)) rc = 1;
     return rc;
+}
+
+int wb_cmd_checks(const char *name, const char *purpose, int argc, char **argv,
+                  void (*write)(wb_data *f))
+{
+    const char *out = NULL;
+    const wb_prog prog = {name, "--out FILE", purpose};
+    wb_opt opts[] = {WB_OPT_OUT(out)};
+    wb_opts_parse_or_exit(&prog, opts, 1, argc, argv);
+    if (!out) wb_opts_refuse("out", "is required");
+    wb_data *f = wb_check_open(out);
+    if (!f) return 1;
+    write(f);
+    return wb_data_commit(f) ? 1 : 0;
+}
+
+double wb_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }

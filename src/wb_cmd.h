@@ -20,7 +20,8 @@ typedef struct {
 /* Run the subcommand named by argv[1].  `prog --help` lists the subcommands
  * (exit 0), `prog --version` prints the revision.  When argv[1] is an option
  * and fallback is not NULL, fallback(argc, argv) runs (a program whose main
- * contract takes options only).  A missing or unknown subcommand gets one
+ * contract takes options only; `prog --help` then lists the subcommands and
+ * hands over to the fallback's own --help).  A missing or unknown subcommand gets one
  * line on stderr and status 2. */
 int wb_cmd_dispatch(const char *prog, const char *purpose, const wb_cmd *cmds, size_t n,
                     int (*fallback)(int, char **), int argc, char **argv);
@@ -35,5 +36,13 @@ void wb_cmd_need_outputs(const char *out, const char *gp, const char *fig);
 
 /* Commit the data file and, if g is not NULL, the script; the exit status. */
 int wb_cmd_commit(wb_data *f, wb_gp *g);
+
+/* The `checks` subcommand every chapter program has: parse --out (and the
+ * common options), open the check table, let write() add the rows, commit. */
+int wb_cmd_checks(const char *name, const char *purpose, int argc, char **argv,
+                  void (*write)(wb_data *f));
+
+/* Wall-clock seconds from a monotonic clock, for benchmarks. */
+double wb_seconds(void);
 
 #endif
