@@ -1,5 +1,5 @@
 # digits lost by the naive lambda5
-# written by hcs cancellation (revision 90e3d6d-dirty); run from the project root
+# written by hcs cancellation (revision 9cf7099); run from the project root
 load 'figures/style.gp'
 set terminal pngcairo size 1000,700 enhanced font 'DejaVu Sans,12'
 set output 'figures/paper/hcs_cancellation.png'

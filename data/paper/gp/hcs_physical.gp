@@ -1,5 +1,5 @@
 # physical range of the HCS coefficients
-# written by hcs physical (revision 90e3d6d-dirty); run from the project root
+# written by hcs physical (revision 9cf7099); run from the project root
 load 'figures/style.gp'
 set terminal pngcairo size 1000,700 enhanced font 'DejaVu Sans,12'
 set output 'figures/paper/hcs_physical.png'

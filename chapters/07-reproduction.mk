@@ -1,0 +1,119 @@
+# chapters/07-reproduction.mk -- the simulations behind Figs. 1 and 2 and the
+# d = 3 test, and the figures that compare them with the theory (chapter 7).
+# Every parameter of the runs is here; repro reads the box from each summary.
+REPRO := $(B)/bin/repro
+REP_ED := $(B)/bin/ed
+REP_ALPHA := 0.85
+REP_DENSITY := 0.025
+
+REP_FIG1_L2 := 1 2
+REP_FIG1_L1_quick := 0.5 1 1.5 2 3 4
+REP_FIG1_L1_paper := 0.5 0.75 1 1.25 1.5 2 2.5 3 3.5 4
+REP_FIG2_L_quick := 1 2 4
+REP_FIG2_L_paper := 1 2 4
+REP_3D_L := 1
+REP_3D_L3_quick := 0.5 2
+REP_3D_L3_paper := 0.5 1.5 2
+REP_C_quick := 2000
+REP_T_quick := 200
+REP_C_paper := 100000
+REP_T_paper := 10000
+REP_SEEDS1_quick := 1 2
+REP_SEEDS1_paper := 1 2 3 4
+REP_SEEDS2_quick := 1
+REP_SEEDS2_paper := 1 2
+REP_C3_quick := 200
+REP_C3_paper := 10000
+REP_T3_quick := 20
+REP_T3_paper := 1000
+
+REP_C := $(REP_C_$(QUALITY))
+REP_T := $(REP_T_$(QUALITY))
+REP_C3 := $(REP_C3_$(QUALITY))
+REP_T3 := $(REP_T3_$(QUALITY))
+REP_PARAMS := alpha=$(REP_ALPHA) density=$(REP_DENSITY) fig1_L1=[$(REP_FIG1_L1_$(QUALITY))] fig1_L2=[$(REP_FIG1_L2)] \
+  fig2_L=[$(REP_FIG2_L_$(QUALITY))] L3d=$(REP_3D_L) L3=[$(REP_3D_L3_$(QUALITY))] C=$(REP_C) T=$(REP_T) C3=$(REP_C3) T3=$(REP_T3) \
+  seeds1=[$(REP_SEEDS1_$(QUALITY))] seeds2=[$(REP_SEEDS2_$(QUALITY))]
+
+# At paper quality the summaries are committed: make figures uses them, after
+# checking the manifest; only make paper-data runs the simulations again.
+REP_FROZEN :=
+ifeq ($(QUALITY),paper)
+ifeq ($(filter paper-data%,$(MAKECMDGOALS)),)
+REP_FROZEN := 1
+endif
+endif
+
+REP_SUMMARIES_fig1 :=
+REP_SUMMARIES_fig2 :=
+REP_SUMMARIES_box3d :=
+
+# rep_box FIG NAME SEEDS ED-ARGUMENTS: the realizations of one box and their merge
+define rep_box
+REP_SUMMARIES_$(1) += $(DATA)/ed/$(1)/$(2).tsv
+ifeq ($(REP_FROZEN),)
+$(foreach s,$(3),$(DATA)/ed/$(1)/runs/$(2)_s$(s).tsv): $(DATA)/ed/$(1)/runs/$(2)_s%.tsv: $(REP_ED)
+	@mkdir -p $$(@D)
+	$(REP_ED) $(4) --seed $$* --quality $(QUALITY) --progress 0 --out $$@ > /dev/null
+$(DATA)/ed/$(1)/$(2).tsv: $(foreach s,$(3),$(DATA)/ed/$(1)/runs/$(2)_s$(s).tsv)
+	$(REP_ED) merge $$^ > $$@.tmp && mv $$@.tmp $$@
+endif
+endef
+
+REP_2D = --d 2 --alpha $(1) --density $(REP_DENSITY) --L1 $(2) --L2 $(3) --collisions-per-particle $(REP_C) --transient $(REP_T)
+$(foreach h,$(REP_FIG1_L2),$(foreach l,$(sort $(REP_FIG1_L1_$(QUALITY)) $(h)),\
+  $(eval $(call rep_box,fig1,a$(REP_ALPHA)_$(l)x$(h),$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),$(l),$(h))))))
+$(foreach a,1 $(REP_ALPHA),$(foreach l,$(REP_FIG2_L_$(QUALITY)),\
+  $(eval $(call rep_box,fig2,a$(a)_$(l)x$(l),$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,$(a),$(l),$(l))))\
+  $(eval $(call rep_box,fig2,a$(a)_$(shell awk "BEGIN { print 2 * $(l) }")x$(l),$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,$(a),$(shell awk "BEGIN { print 2 * $(l) }"),$(l))))))
+$(foreach l,$(sort $(REP_3D_L3_$(QUALITY)) $(REP_3D_L)),\
+  $(eval $(call rep_box,box3d,a$(REP_ALPHA)_$(REP_3D_L)x$(REP_3D_L)x$(l),$(REP_SEEDS2_$(QUALITY)),\
+    --d 3 --alpha $(REP_ALPHA) --density $(REP_DENSITY) --L1 $(REP_3D_L) --L2 $(REP_3D_L) --L3 $(l) --collisions-per-particle $(REP_C3) --transient $(REP_T3))))
+
+REP_ALL_SUMMARIES := $(REP_SUMMARIES_fig1) $(REP_SUMMARIES_fig2) $(REP_SUMMARIES_box3d)
+REP_MANIFEST := $(DATA)/ed/MANIFEST
+
+ifeq ($(REP_FROZEN),1)
+# The committed summaries, checked against the manifest before any use.
+REP_VERIFIED := $(B)/repro-paper-verified
+$(REP_VERIFIED): $(REP_MANIFEST) $(REP_ALL_SUMMARIES)
+	@test "$$(sed -n 's/^# params: //p' $(REP_MANIFEST))" = "$(strip $(REP_PARAMS))" || \
+	  { echo "repro: $(REP_MANIFEST) was made with other parameters than chapters/07-reproduction.mk; run make paper-data" >&2; exit 1; }
+	@grep -v '^#' $(REP_MANIFEST) | sha256sum -c --quiet - || \
+	  { echo "repro: the paper summaries do not match $(REP_MANIFEST); run make paper-data" >&2; exit 1; }
+	@mkdir -p $(@D) && touch $@
+$(DATA)/ed/%.tsv $(REP_MANIFEST):
+	@echo "repro: $@ is missing: the paper-quality simulations are committed, and rebuilt only by make paper-data" >&2; exit 1
+else
+REP_VERIFIED :=
+endif
+
+REP_FIGS := repro_fig1 repro_fig2 repro_box3d repro_cost
+FIGURES += $(patsubst %,$(FIG)/%.png,$(REP_FIGS))
+CHECKS += $(DATA)/checks/repro.tsv
+
+$(DATA)/repro_fig1.tsv $(DATA)/gp/repro_fig1.gp &: $(REPRO) $(REP_SUMMARIES_fig1) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) fig1 --quality $(QUALITY) --dir $(DATA)/ed/fig1 --n $(if $(filter paper,$(QUALITY)),71,36) \
+	  --out $(DATA)/repro_fig1.tsv --gp $(DATA)/gp/repro_fig1.gp --fig $(FIG)/repro_fig1
+$(DATA)/repro_fig2.tsv $(DATA)/gp/repro_fig2.gp &: $(REPRO) $(REP_SUMMARIES_fig2) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) fig2 --quality $(QUALITY) --dir $(DATA)/ed/fig2 --out $(DATA)/repro_fig2.tsv --gp $(DATA)/gp/repro_fig2.gp --fig $(FIG)/repro_fig2
+$(DATA)/repro_box3d.tsv $(DATA)/gp/repro_box3d.gp &: $(REPRO) $(REP_SUMMARIES_box3d) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) box3d --quality $(QUALITY) --dir $(DATA)/ed/box3d --out $(DATA)/repro_box3d.tsv --gp $(DATA)/gp/repro_box3d.gp --fig $(FIG)/repro_box3d
+$(DATA)/repro_cost.tsv $(DATA)/gp/repro_cost.gp &: $(REPRO) $(REP_SUMMARIES_fig1) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) cost --quality $(QUALITY) --dir $(DATA)/ed/fig1/runs --out $(DATA)/repro_cost.tsv --gp $(DATA)/gp/repro_cost.gp --fig $(FIG)/repro_cost
+$(DATA)/checks/repro.tsv: $(REPRO) $(REP_ALL_SUMMARIES) $(REP_VERIFIED) | $(DATA)/checks
+	$(REPRO) checks --quality $(QUALITY) --fig1 $(DATA)/ed/fig1 --fig2 $(DATA)/ed/fig2 --box3d $(DATA)/ed/box3d --out $@
+
+# make paper-data: the only target that runs the paper-quality simulations
+# (about 40 CPU-minutes per core of 2; make -j2 paper-data), then writes the manifest.
+.PHONY: paper-data
+paper-data:
+	$(MAKE) QUALITY=paper paper-data-runs
+	$(MAKE) QUALITY=paper figures
+ifeq ($(QUALITY),paper)
+.PHONY: paper-data-runs
+paper-data-runs: $(REP_ALL_SUMMARIES)
+	@{ echo "# params: $(strip $(REP_PARAMS))"; echo "# ed revision: $(REV)"; sha256sum $(REP_ALL_SUMMARIES); } > $(REP_MANIFEST).tmp
+	@mv $(REP_MANIFEST).tmp $(REP_MANIFEST)
+	@echo "paper-data: $(words $(REP_ALL_SUMMARIES)) summaries and $(REP_MANIFEST) written"
+endif
