@@ -6,13 +6,19 @@
 # and this script finds the row with that check_id in CHECKS_DIR/*.tsv and
 # requires its computed value, rounded to the significant digits the prose
 # shows, to equal the quoted number.  A number typed by hand therefore cannot
-# drift from the code.  Support code: explains no physics.
+# drift from the code.  An id written paper:ID is looked up in the committed
+# paper-quality tables, data/paper/checks/, whatever quality is being checked
+# (for numbers from long simulations).  Support code: explains no physics.
 dir=$1; shift
 for c in "$@"; do
   grep -o '\[[-+0-9.eE]*\]{\.num check="[^"]*"}' "$c" | while IFS= read -r span; do
     num=$(printf '%s' "$span" | sed 's/^\[\([^]]*\)\].*/\1/')
     id=$(printf '%s' "$span" | sed 's/.*check="\([^"]*\)".*/\1/')
-    val=$(cat "$dir"/*.tsv 2>/dev/null | awk -F '\t' -v id="$id" '$1 == id { print $4; exit }')
+    case "$id" in
+      paper:*) id=${id#paper:}; from=data/paper/checks ;;
+      *) from=$dir ;;
+    esac
+    val=$(cat "$from"/*.tsv 2>/dev/null | awk -F '\t' -v id="$id" '$1 == id { print $4; exit }')
     if [ -z "$val" ]; then echo "not ok - prose $c: $num quotes $id, which no check table has"; continue; fi
     # significant digits shown in the prose number
     digits=$(printf '%s' "$num" | sed 's/[eE].*//; s/[-+.]//g; s/^0*//' | awk '{ print length($0) }')
