@@ -18,7 +18,7 @@ $(DATA)/ed_%.tsv $(DATA)/gp/ed_%.gp &: $(ED) | $(DATA)/gp
 # the brief, at n sigma^d = 0.025, alpha = 1 and 0.85.  Each run is its own
 # process (peak memory is per process) of about 2e6 collisions.
 ED_BENCH_2 := 40:1 400:3.16227766 4000:10 40000:31.6227766
-ED_BENCH_3 := 864:0.81432 8788:1.76446
+ED_BENCH_3 := 864:0.8143253 8788:1.7643715
 BENCH += bench-ed
 .PHONY: bench-ed
 bench-ed: $(ED)
