@@ -74,3 +74,11 @@ $(ED_PD)/forces.tsv: $(ED_MERGED)
 	@printf '# f1, f2 against L1: alpha, L1, L2, N, f1, f1_err, f2, f2_err, f1-f2, err, realizations\n' > $@.tmp
 	@for f in $^; do awk -F '\t' '{v[$$1]=$$2} END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", v["alpha"], v["L1"], v["L2"], v["N"], v["f1"], v["f1_err"], v["f2"], v["f2_err"], v["f1_minus_f2"], v["f1_minus_f2_err"], v["realizations"]}' $$f; done >> $@.tmp
 	@mv $@.tmp $@
+
+# The figure of the paper data (explicit: make ed-paper-figure [same variables]).
+.PHONY: ed-paper-figure
+ed-paper-figure: $(ED_PD)/forces.tsv $(ED)
+	@mkdir -p $(ED_PD)/gp figures/paper
+	$(ED) figure --quality paper --name forces --in $(ED_PD)/forces.tsv --out $(ED_PD)/ed_forces.tsv --gp $(ED_PD)/gp/ed_forces.gp --fig figures/paper/ed_forces
+	$(GNUPLOT) $(ED_PD)/gp/ed_forces.gp
+	@test -s figures/paper/ed_forces.png
