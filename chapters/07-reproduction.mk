@@ -82,7 +82,9 @@ $(REP_VERIFIED): $(REP_MANIFEST) $(REP_ALL_SUMMARIES)
 	@grep -v '^#' $(REP_MANIFEST) | sha256sum -c --quiet - || \
 	  { echo "repro: the paper summaries do not match $(REP_MANIFEST); run make paper-data" >&2; exit 1; }
 	@mkdir -p $(@D) && touch $@
-$(DATA)/ed/%.tsv $(REP_MANIFEST):
+$(DATA)/ed/%.tsv:
+	@echo "repro: $@ is missing: the paper-quality simulations are committed, and rebuilt only by make paper-data" >&2; exit 1
+$(REP_MANIFEST):
 	@echo "repro: $@ is missing: the paper-quality simulations are committed, and rebuilt only by make paper-data" >&2; exit 1
 else
 REP_VERIFIED :=
