@@ -46,3 +46,43 @@ for f in $figs; do
   echo "  ![$name]($f)"
   echo
 done
+
+# The paper's conclusion, answered from the simulation rows of chapter 7;
+# the verdict is computed from the numbers, not typed.
+cat "$@" | awk -F '\t' '$1 ~ /^rep\.fig1\.(longer|shorter)\./ { v[$1] = $4 }
+  END {
+    if (!("rep.fig1.longer.ed" in v)) exit
+    l = v["rep.fig1.longer.ed"]; le = v["rep.fig1.longer.ed_err"]; s = v["rep.fig1.shorter.ed"]; se = v["rep.fig1.shorter.ed_err"]
+    c = v["rep.fig1.longer.closed"]; x = v["rep.fig1.longer.exact"]
+    toward = (l + 3 * le < 0 && s - 3 * se > 0)
+    printf "\n## Do the fluctuations push the box towards the square?\n\n"
+    printf "From the simulation rows of chapter 7 (`rep.fig1.*`): over the boxes with L1 > L2 the simulated\n"
+    printf "f1^(c) = (f1 - f2)/2 averages %.3g +- %.2g; over those with L1 < L2, %.3g +- %.2g.\n", l, le, s, se
+    printf "Eq. (f1c) gives %.3g over the first set; the exact coloured-noise sum of the paper\x27s own model (chapter 5) gives %.3g.\n\n", c, x
+    if (toward) printf "**Yes**: both means differ from zero by more than three standard errors, with the signs of a force towards the square.\n"
+    else printf "**Not established**: at least one mean is within three standard errors of zero or has the other sign.\n"
+    if (l * c > 0) printf "The sign agrees with Eq. (f1c); "; else printf "The sign disagrees with Eq. (f1c); "
+    if (l * x > 0) printf "it agrees with the regularised model of chapter 5.\n"; else printf "it disagrees with the regularised evaluation of the model that Eq. (f1c) is derived from (chapter 7, Section 7.7).\n"
+  }'
+
+cat <<'EOT'
+
+## Limits of this reproduction
+
+- The Casimir-like force is computed from the paper's model only: the
+  second-order Navier-Stokes pressure with <dphi deps*>.  The density-temperature
+  (equation-of-state) contribution and the noise term of the pressure tensor,
+  which the paper discards, are not computed.
+- Fluctuating hydrodynamics is used up to the paper's microscopic cutoff
+  2 pi lambda/sigma, far beyond the mean free path where it is valid; the
+  chapters show how much the answer depends on that choice.
+- The d = 3 simulations run fewer collisions per particle than Appendix D
+  (the boxes hold thousands of spheres; chapters/07-reproduction.mk has the
+  numbers); the 3D force is not resolved.
+- The corrected a33 is one of four one-integer corrections that all give
+  a33(1) = 0; rows hcs.a33.candidates.* give their spread (chapter 1).
+- No published numerical value of the paper (its figures have no data) could
+  be compared: the figures' files are empty in the LaTeX source.
+- The event-driven simulator is slower than the speed targets set for it;
+  make bench prints its measured collision rates (chapter 6).
+EOT
