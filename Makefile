@@ -136,6 +136,7 @@ all: $(PROGRAMS) $(TESTS)
 # data and the gnuplot script; gnuplot draws both formats.
 FIGURES :=
 CHECKS :=
+BENCH :=
 # Extra test commands (executables, no arguments; settings by exported
 # variables), each writing TAP lines on stdout (run by make check).
 CHECK_TAP := tests/test-lint.sh
@@ -194,7 +195,7 @@ $(B)/chapters/%.html: chapters/%.md $(FIGURES)
 	  --metadata title="$$(sed -n 's/^# //p;q' $<)" -f markdown -t html5 $< -o $@
 
 # ---------------------------------------------------------------- bench
-BENCH :=
+# (each chapter's .mk adds its benchmark targets to BENCH)
 bench: deps all $(BENCH)
 
 clean:
