@@ -83,6 +83,8 @@ cat <<'EOT'
   a33(1) = 0; rows hcs.a33.candidates.* give their spread (chapter 1).
 - No published numerical value of the paper (its figures have no data) could
   be compared: the figures' files are empty in the LaTeX source.
-- The event-driven simulator is slower than the speed targets set for it;
-  make bench prints its measured collision rates (chapter 6).
+- One process of the event-driven simulator is slower than the speed
+  targets set for it; two realizations at once, the two-core machine meets
+  all but one of them, and the cost per collision still grows with N more
+  than the target allows.  make bench prints both (chapter 6).
 EOT
