@@ -85,6 +85,6 @@ cat <<'EOT'
   be compared: the figures' files are empty in the LaTeX source.
 - One process of the event-driven simulator is slower than the speed
   targets set for it; two realizations at once, the two-core machine meets
-  all but one of them, and the cost per collision still grows with N more
-  than the target allows.  make bench prints both (chapter 6).
+  all of them, but the cost per collision still grows with N more than the
+  target allows.  make bench prints both (chapter 6).
 EOT
