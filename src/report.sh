@@ -83,10 +83,20 @@ cat <<'EOT'
   a33(1) = 0; rows hcs.a33.candidates.* give their spread (chapter 1).
 - No published numerical value of the paper (its figures have no data) could
   be compared: the figures' files are empty in the LaTeX source.
-- One process of the event-driven simulator is slower than the speed
-  targets set for it; two realizations at once, the two-core machine meets
-  all of them, but the cost per collision still grows with N more than the
-  target allows: 1.8-1.9 times from N = 400 to 40 000 (target 1.3), once
-  the particles outgrow the 2 MB level-2 cache (figure ed_scaling).  make
-  bench prints both (chapter 6).
 EOT
+# the speed limitation, with the numbers of this quality's ed_scaling data file
+sed -n -e 's/^# d = 2: the cost at N = 40000 over that at N = 400 is \([0-9.]*\) .*/ratio \1/p' \
+  -e 's/^# one dependent load .*N = 400 ([0-9]* B): \([0-9.]*\) ns, of N = 40000: \([0-9.]*\) ns; .* is \([0-9.]*\) such loads.*/lat \1 \2 \3/p' \
+  "data/$q/ed_scaling.tsv" 2>/dev/null |
+awk '$1 == "ratio" { r = $2 } $1 == "lat" { a = $2; b = $3; k = $4 }
+  END {
+    print "- One process of the event-driven simulator is slower than the speed"
+    print "  targets set for it; two realizations at once, the two-core machine meets"
+    print "  all of them, but the cost per collision still grows with N more than the"
+    if (r == "" || k == "") { print "  target allows (target: 1.3 times from N = 400 to 40 000; figure ed_scaling,"; print "  not made at this quality, measures it).  make bench prints it (chapter 6)."; exit }
+    printf "  target allows: %s times from N = 400 to 40 000 (target 1.3), once the\n", r
+    print "  particles outgrow the level-2 cache.  Figure ed_scaling draws it, and below"
+    printf "  it the machine\x27s memory: a load that waits for the one before takes %s ns\n", a
+    printf "  in the records of N = 400 and %s ns in those of 40 000, and the growth is\n", b
+    printf "  %s such loads per collision.  make bench prints both (chapter 6).\n", k
+  }'

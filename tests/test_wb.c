@@ -5,9 +5,12 @@
 #include "wb_cmd.h"
 #include "wb_gnuplot.h"
 #include "wb_data.h"
+#include "wb_memprobe.h"
 #include "wb_opts.h"
 #include "wb_test.h"
 
+#include <gsl/gsl_rng.h>
+#include <math.h>
 #include <string.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -209,6 +212,44 @@ static void test_helpers__closeness__refuses_infinity_and_nan(void **state)
     assert_false(wb_abs_close(NAN, 0.0, 1.0));
 }
 
+/* Sattolo's algorithm gives one cycle through all n (following next from 0
+ * comes back after exactly n steps, every index once), and every such cycle:
+ * for n = 3 the two cycles 0-1-2 and 0-2-1 each about half the time -- a
+ * fixed rotation i -> i + 1 would pass the first test and fail this one. */
+static void test_memprobe__random_cycle__is_one_uniform_cycle(void **state)
+{
+    (void)state;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    static size_t next[1000];
+    static const size_t ns[] = {1, 2, 3, 10, 1000};
+    for (size_t k = 0; k < sizeof ns / sizeof ns[0]; k++) {
+        size_t n = ns[k], seen = 0, x = 0;
+        static unsigned char hit[1000];
+        memset(hit, 0, sizeof hit);
+        wb_random_cycle(next, n, rng);
+        do { assert_true(next[x] < n); assert_false(hit[x]); hit[x] = 1; seen++; x = next[x]; } while (x != 0);
+        assert_int_equal(seen, n);
+    }
+    int forward = 0, trials = 4000;
+    for (int t = 0; t < trials; t++) { wb_random_cycle(next, 3, rng); forward += next[0] == 1; }
+    assert_true(fabs(forward - 0.5 * trials) < 4.0 * sqrt(0.25 * trials)); /* binomial, 4 sigma */
+    gsl_rng_free(rng);
+}
+
+/* The probe refuses what it cannot measure (NaN), and measures a small
+ * array (a positive, finite time; how long is not a test's business). */
+static void test_memprobe__load_ns__refuses_bad_arguments(void **state)
+{
+    (void)state;
+    assert_true(isnan(wb_load_ns(4096, 0, 1e3, 1)));
+    assert_true(isnan(wb_load_ns(4096, 17, 1e3, 1)));
+    assert_true(isnan(wb_load_ns(63, 1, 1e3, 1)));
+    assert_true(isnan(wb_load_ns(4 * 64, 8, 1e3, 1)));  /* fewer lines than chains */
+    assert_true(isnan(wb_load_ns(4096, 1, 0.0, 1)));
+    double ns = wb_load_ns(4096, 4, 1e4, 1);
+    assert_true(isfinite(ns) && ns > 0.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -221,6 +262,8 @@ int main(void)
         cmocka_unit_test(test_cmd__commit__data_and_script_both_or_neither),
         cmocka_unit_test(test_check__status__follows_tolerance),
         cmocka_unit_test(test_helpers__closeness__refuses_infinity_and_nan),
+        cmocka_unit_test(test_memprobe__random_cycle__is_one_uniform_cycle),
+        cmocka_unit_test(test_memprobe__load_ns__refuses_bad_arguments),
     };
     return cmocka_run_group_tests_name("wb support library", tests, NULL, NULL);
 }
