@@ -10,12 +10,22 @@
 #     tests/wb_test.h, in a test driver test_*.c only) or a header rooted in
 #     this chapter or an earlier one (by file name: chapters/*.md and the
 #     chapters given), so the module graph has no cycle and no chapter
-#     reaches forward.  A program (X_main.c) is never included.
+#     reaches forward.  A program (X_main.c) is never included.  A private
+#     header -- one that says "Private to the P_* modules" in its first five
+#     lines -- may be included only by the roots P_*.c and P_*.h of its own
+#     chapter, not by a program or a test driver.
 # Support code: explains no physics.
 n=0
 # header -> the chapter (file name) whose root it is
 headers=$(for c in chapters/*.md "$@"; do
   [ -f "$c" ] && noroots "$c" | sed -n "s|^<<\(.*\.h\)>>\$|\1 ${c##*/}|p"
+done | sort -u)
+# private header -> the prefix of the modules it is private to
+private=$(for c in chapters/*.md "$@"; do
+  [ -f "$c" ] && for h in $(noroots "$c" | sed -n 's|^<<\(.*\.h\)>>$|\1|p'); do
+    p=$(notangle -R"$h" "$c" 2>/dev/null | head -5 | sed -n 's/.*Private to the \([a-z0-9]*\)_\* modules.*/\1/p' | head -1)
+    [ -n "$p" ] && echo "$h $p"
+  done
 done | sort -u)
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 bad() { n=$((n + 1)); echo "not ok $n - $1"; }
@@ -45,6 +55,14 @@ for c in "$@"; do
            if [ -z "$home" ]; then wrong="$wrong $r: $h (no chapter has this root);"
            elif [ "$(printf '%s\n%s\n' "$home" "${c##*/}" | LC_ALL=C sort | head -1)" != "$home" ]; then
              wrong="$wrong $r: $h (from the later chapter $home);"
+           fi
+           pre=$(printf '%s\n' "$private" | awk -v h="$h" '$1 == h { print $2; exit }')
+           if [ -n "$pre" ]; then
+             case $r in
+               test_*|*_main.c) wrong="$wrong $r: $h (private to the ${pre}_* modules);" ;;
+               "${pre}"_*) [ "$home" = "${c##*/}" ] || wrong="$wrong $r: $h (private to a module of $home);" ;;
+               *) wrong="$wrong $r: $h (private to the ${pre}_* modules);" ;;
+             esac
            fi ;;
       esac
     done

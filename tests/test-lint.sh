@@ -26,6 +26,10 @@ printf '%sc\n<<x.c>>=\n#include "wb_test.h"\nint x;\n@\n%s\n' "$fence" "$fence" 
 expect_bad "a module (not a test driver) that includes wb_test.h" "$tmp/wbtest.md"
 printf '%sc\n<<x.c>>=\n#include "nowhere.h"\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/nowhere.md"
 expect_bad "an include of a header no chapter roots" "$tmp/nowhere.md"
+printf '%sc\n<<x_state.h>>=\n/* Private to the x_* modules. */\nint x_n;\n@\n%s\n%sc\n<<x_core.c>>=\n#include "x_state.h"\nint x;\n@\n%s\n' "$fence" "$fence" "$fence" "$fence" > "$tmp/private.md"
+if tests/lint-chapters.sh "$tmp/private.md" | grep -q '^not ok'; then echo "not ok - lint rejects a module including its own private header"; else echo "ok - lint accepts a module including its own private header"; fi
+printf '%sc\n<<x_state.h>>=\n/* Private to the x_* modules. */\nint x_n;\n@\n%s\n%sc\n<<x_main.c>>=\n#include "x_state.h"\nint main(void) { return 0; }\n@\n%s\n' "$fence" "$fence" "$fence" "$fence" > "$tmp/private-main.md"
+expect_bad "a program that includes a private header" "$tmp/private-main.md"
 printf '%sc\n<<test_x.c>>=\n#include "hcs.h"\n#include "wb_test.h"\n#include "wb_cmd.h"\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/99-late.md"
 if tests/lint-chapters.sh "$tmp/99-late.md" | grep -q '^not ok'; then echo "not ok - lint rejects a test driver including an earlier chapter's, wb_test.h and a support header"; else echo "ok - lint accepts a test driver including an earlier chapter's, wb_test.h and a support header"; fi
 # The check tables cite the paper's labels: a made-up one is caught, a real one with a qualifier passes.
