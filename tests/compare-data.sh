@@ -5,7 +5,8 @@
 #   - provenance: the header lines "# revision:" and "# wall_time_s:", and the
 #     "(revision ...)" of the gnuplot scripts' first line;
 #   - measured time: the summary rows cpu_seconds, collisions_per_second,
-#     ns_per_collision and peak_rss_kb, the check rows *.cpu and rep.cost.*,
+#     ns_per_collision and peak_rss_kb, the check rows *.cpu, rep.cost.* and
+#     ed.modes.cost.* (CPU seconds scaled to an accuracy),
 #     "CPU 1.2 s" in a comment, and the files of the figures that time the code
 #     (WB_TIMING, the names without extension: their .tsv, .gp, .png and .svg
 #     need only exist in both trees).
@@ -22,7 +23,7 @@ trap 'rm -rf "$tmp"' EXIT
 strip() {
   awk '/^# (revision|wall_time_s):/ { next }
        /^(cpu_seconds|collisions_per_second|ns_per_collision|peak_rss_kb)\t/ { print $1 "\t(time)"; next }
-       /^[a-z0-9_]+\.[^\t]*\.cpu\t|^rep\.cost\./ { print $1 "\t(time)"; next }
+       /^[a-z0-9_]+\.[^\t]*\.cpu\t|^rep\.cost\.|^ed\.modes\.cost\./ { print $1 "\t(time)"; next }
        /^#/ { gsub(/\(revision [^)]*\)/, "(revision)"); gsub(/CPU [0-9.e+-]+ s/, "CPU (time) s") }
        { print }' "$1"
 }

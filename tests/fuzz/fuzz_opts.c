@@ -1,6 +1,6 @@
 /* fuzz_opts.c -- libFuzzer harness: the option layer, through the entry
  * point every program uses (wb_opts_parse), with ed's real run-option
- * table (ed_main.c is included, its main renamed) and a table that has an
+ * table (ed_main.c is included, its main renamed; run_opts_init builds it) and a table that has an
  * option of every kind, with open and closed ranges.  Input: a table
  * selector byte, then the arguments separated by newlines.  Each accepted
  * parse is also printed back by wb_opts_help and wb_opts_write_params.
@@ -28,7 +28,9 @@ static wb_opt all_kinds[] = {
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1 || size > 4096) return 0;
-    wb_opt *opts = data[0] & 1 ? all_kinds : run_opts;
+    static run_opts ed_opts;                     /* ed's run options, their defaults set anew for every input */
+    run_opts_init(&ed_opts);
+    wb_opt *opts = data[0] & 1 ? all_kinds : ed_opts.table;
     size_t n = data[0] & 1 ? sizeof all_kinds / sizeof all_kinds[0] : N_RUN_OPTS;
     for (size_t i = 0; i < n; i++)               /* no pointer into an earlier input survives */
         if (opts[i].kind == WB_OPT_PATH || opts[i].kind == WB_OPT_OUTPUT) *(const char **)opts[i].value = NULL;

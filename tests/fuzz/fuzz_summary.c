@@ -1,7 +1,8 @@
 /* fuzz_summary.c -- libFuzzer harness: the readers of the name<TAB>value
  * summary files users pass between machines: `ed merge` (cmd_merge of
- * ed_main.c, included with its main renamed) and wb_summary_read (repro's
- * reader, src/wb_summary.c).  Input: up to four files separated by form
+ * ed_main.c, included with its main renamed, which calls ed_merge.c: its
+ * structure-factor reader and, for summaries, wb_summary_read) and
+ * wb_summary_read alone (repro's reader, src/wb_summary.c).  Input: up to four files separated by form
  * feeds ('\f'); each is written to a temporary file, then merged, and the
  * first is read by wb_summary_read.  Support code: explains no physics. */
 #define main ed_program_main
