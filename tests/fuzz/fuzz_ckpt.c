@@ -1,7 +1,7 @@
 /* fuzz_ckpt.c -- libFuzzer harness: the checkpoint reader of `ed --resume`
  * -- wb_ckpt_verify (the envelope: header, build identity, length, crc32),
- * then the run options and ed_sim_load (the state), as read_checkpoint of
- * ed_main.c does (Section 6.13).  Input: a mode byte, then a file.  Mode
+ * then the run options and ed_sim_load (the state), as ed_resume_read of
+ * ed_resume.c does (Section 6.13).  Input: a mode byte, then a file.  Mode
  * even: the file as it is (the envelope is fuzzed).  Mode odd: the file is
  * the payload, wrapped in a correct envelope for this build (a crafted or
  * buggy checkpoint with a good crc: ed_sim_load's own checks are fuzzed).
@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define N_SETUP 15 /* the run options and the CPU time before the state (ed_main.c) */
+#define N_SETUP 15 /* the run options and the CPU time before the state (ed_main.c, ed_resume.c) */
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
