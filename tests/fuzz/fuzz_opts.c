@@ -1,9 +1,10 @@
 /* fuzz_opts.c -- libFuzzer harness: the option layer, through the entry
  * point every program uses (wb_opts_parse), with ed's real run-option
- * table (ed_main.c is included, its main renamed; run_opts_init builds it) and a table that has an
- * option of every kind, with open and closed ranges.  Input: a table
- * selector byte, then the arguments separated by newlines.  Each accepted
- * parse is also printed back by wb_opts_help and wb_opts_write_params.
+ * table (ed_main.c is included, its main renamed; run_opts_init builds the
+ * table) and a table that has an option of every kind, with open and closed
+ * ranges.  Input: a table selector byte, then the arguments separated by
+ * newlines.  Each accepted parse is also printed back by wb_opts_help and
+ * wb_opts_write_params.
  * Support code: explains no physics. */
 #define main ed_program_main
 #include "ed_main.c"
