@@ -6,7 +6,7 @@
 #     "(revision ...)" of the gnuplot scripts' first line;
 #   - measured time: the summary rows cpu_seconds, collisions_per_second,
 #     ns_per_collision and peak_rss_kb, the check rows *.cpu, rep.cost.* and
-#     ed.modes.cost.* (CPU seconds scaled to an error bar),
+#     ed.modes.cost.* (CPU seconds scaled to an accuracy),
 #     "CPU 1.2 s" in a comment, and the files of the figures that time the code
 #     (WB_TIMING, the names without extension: their .tsv, .gp, .png and .svg
 #     need only exist in both trees).
