@@ -20,7 +20,9 @@ REP_ALPHA2 := 0.7
 REP_ALPHA2_L1 := 0.5 2 3 4
 # the structure factors of Section III (ed --modes): boxes of Fig. 1, a large
 # stable box whose lowest k is near k_m, the same box elastic, one d = 3 box
-REP_MODES_NMAX := 3
+# |n_i| <= NMAX in 2D (the long waves of every rectangle of Fig. 1), 3 in the cube
+REP_MODES_NMAX := 8
+REP_MODES_NMAX_3D := 3
 REP_3D_L := 1
 REP_3D_L3_quick := 0.5 2
 REP_3D_L3_paper := 0.5 1.5 2
@@ -32,6 +34,9 @@ REP_SEEDS1_quick := 1 2
 REP_SEEDS1_paper := 1 2 3 4
 REP_SEEDS2_quick := 1
 REP_SEEDS2_paper := 1 2
+# d = 3 boxes: f3 - (f1 + f2)/2 to a standard error of 1e-4 (chapter 7)
+REP_SEEDS3_quick := 1
+REP_SEEDS3_paper := 1 2 3 4 5
 # modes runs: measured collisions per particle
 REP_CM_quick := 2000
 REP_CM_paper := 100000
@@ -51,9 +56,9 @@ REP_C3 := $(REP_C3_$(QUALITY))
 REP_T3 := $(REP_T3_$(QUALITY))
 REP_C3M := $(REP_C3M_$(QUALITY))
 REP_PARAMS := alpha=$(REP_ALPHA) density=$(REP_DENSITY) fig1_L1=[$(REP_FIG1_L1_$(QUALITY))] fig1_L2=[$(REP_FIG1_L2)] \
-  beyond=[$(REP_FIG1_BEYOND)] alpha2=$(REP_ALPHA2) alpha2_L1=[$(REP_ALPHA2_L1)] modes_nmax=$(REP_MODES_NMAX) \
+  beyond=[$(REP_FIG1_BEYOND)] alpha2=$(REP_ALPHA2) alpha2_L1=[$(REP_ALPHA2_L1)] modes_nmax=$(REP_MODES_NMAX)/$(REP_MODES_NMAX_3D) \
   fig2_L=[$(REP_FIG2_L_$(QUALITY))] L3d=$(REP_3D_L) L3=[$(REP_3D_L3_$(QUALITY))] C=$(REP_C) T=$(REP_T) CM=$(REP_CM) \
-  C3=$(REP_C3)/L3 T3=$(REP_T3) C3M=$(REP_C3M) seeds1=[$(REP_SEEDS1_$(QUALITY))] seeds2=[$(REP_SEEDS2_$(QUALITY))]
+  C3=$(REP_C3)/L3 T3=$(REP_T3) C3M=$(REP_C3M) seeds1=[$(REP_SEEDS1_$(QUALITY))] seeds2=[$(REP_SEEDS2_$(QUALITY))] seeds3=[$(REP_SEEDS3_$(QUALITY))]
 
 # At paper quality the summaries are committed: make figures uses them, after
 # checking the manifest; only make paper-data runs the simulations again.
@@ -70,15 +75,15 @@ REP_SUMMARIES_alpha2 :=
 REP_SUMMARIES_modes :=
 REP_SUMMARIES_box3d :=
 
-# rep_box FIG NAME SEEDS ED-ARGUMENTS [modes]: the realizations of one box and
-# their merge, ed/FIG/NAME.tsv; with "modes" also the structure factors
-# (ed --modes), merged into ed/FIG/k/NAME.tsv.
+# rep_box FIG NAME SEEDS ED-ARGUMENTS [NMAX]: the realizations of one box and
+# their merge, ed/FIG/NAME.tsv; with NMAX also the structure factors at
+# |n_i| <= NMAX (ed --modes), merged into ed/FIG/k/NAME.tsv.
 define rep_box
 REP_SUMMARIES_$(1) += $(DATA)/ed/$(1)/$(2).tsv $(if $(5),$(DATA)/ed/$(1)/k/$(2).tsv)
 ifeq ($(REP_FROZEN),)
 $(foreach s,$(3),$(DATA)/ed/$(1)/runs/$(2)_s$(s).tsv): $(DATA)/ed/$(1)/runs/$(2)_s%.tsv: $(REP_ED)
 	@mkdir -p $$(@D)/k
-	$(REP_ED) $(4) --seed $$* --quality $(QUALITY) --progress 0 $(if $(5),--modes-nmax $(REP_MODES_NMAX) --modes $$(@D)/k/$(2)_s$$*.tsv) --out $$@ > /dev/null
+	$(REP_ED) $(4) --seed $$* --quality $(QUALITY) --progress 0 $(if $(5),--modes-nmax $(5) --modes $$(@D)/k/$(2)_s$$*.tsv) --out $$@ > /dev/null
 $(DATA)/ed/$(1)/$(2).tsv $(if $(5),$(DATA)/ed/$(1)/k/$(2).tsv) &: $(foreach s,$(3),$(DATA)/ed/$(1)/runs/$(2)_s$(s).tsv)
 	@mkdir -p $(DATA)/ed/$(1)/k
 	$(REP_ED) merge $$^ > $(DATA)/ed/$(1)/$(2).tsv.tmp && mv $(DATA)/ed/$(1)/$(2).tsv.tmp $(DATA)/ed/$(1)/$(2).tsv
@@ -88,20 +93,20 @@ endef
 
 REP_2D = --d 2 --alpha $(1) --density $(REP_DENSITY) --L1 $(2) --L2 $(3) --collisions-per-particle $(4) --transient $(REP_T)
 $(foreach h,$(REP_FIG1_L2),$(foreach l,$(sort $(REP_FIG1_L1_$(QUALITY)) $(h)),\
-  $(eval $(call rep_box,fig1,a$(REP_ALPHA)_$(l)x$(h),$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),$(l),$(h),$(REP_C)),modes))))
+  $(eval $(call rep_box,fig1,a$(REP_ALPHA)_$(l)x$(h),$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),$(l),$(h),$(REP_C)),$(REP_MODES_NMAX)))))
 $(foreach l,$(REP_FIG1_BEYOND),\
-  $(eval $(call rep_box,fig1,a$(REP_ALPHA)_$(l)x1,$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),$(l),1,$(REP_C)),modes)))
+  $(eval $(call rep_box,fig1,a$(REP_ALPHA)_$(l)x1,$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),$(l),1,$(REP_C)),$(REP_MODES_NMAX))))
 $(foreach l,$(sort $(REP_ALPHA2_L1) 1),\
-  $(eval $(call rep_box,alpha2,a$(REP_ALPHA2)_$(l)x1,$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA2),$(l),1,$(REP_C)),modes)))
+  $(eval $(call rep_box,alpha2,a$(REP_ALPHA2)_$(l)x1,$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA2),$(l),1,$(REP_C)),$(REP_MODES_NMAX))))
 $(foreach a,1 $(REP_ALPHA),$(foreach l,$(REP_FIG2_L_$(QUALITY)),\
   $(eval $(call rep_box,fig2,a$(a)_$(l)x$(l),$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,$(a),$(l),$(l),$(REP_C))))\
   $(eval $(call rep_box,fig2,a$(a)_$(shell awk "BEGIN { print 2 * $(l) }")x$(l),$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,$(a),$(shell awk "BEGIN { print 2 * $(l) }"),$(l),$(REP_C))))))
-$(eval $(call rep_box,modes,a$(REP_ALPHA)_6x6,$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),6,6,$(REP_CM)),modes))
-$(eval $(call rep_box,modes,a1_6x6,$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,1,6,6,$(REP_CM)),modes))
+$(eval $(call rep_box,modes,a$(REP_ALPHA)_6x6,$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),6,6,$(REP_CM)),$(REP_MODES_NMAX)))
+$(eval $(call rep_box,modes,a1_6x6,$(REP_SEEDS2_$(QUALITY)),$(call REP_2D,1,6,6,$(REP_CM)),$(REP_MODES_NMAX)))
 $(eval $(call rep_box,modes,a$(REP_ALPHA)_1x1x1,$(REP_SEEDS2_$(QUALITY)),\
-  --d 3 --alpha $(REP_ALPHA) --density $(REP_DENSITY) --L1 1 --L2 1 --L3 1 --collisions-per-particle $(REP_C3M) --transient $(REP_T3),modes))
+  --d 3 --alpha $(REP_ALPHA) --density $(REP_DENSITY) --L1 1 --L2 1 --L3 1 --collisions-per-particle $(REP_C3M) --transient $(REP_T3),$(REP_MODES_NMAX_3D)))
 $(foreach l,$(sort $(REP_3D_L3_$(QUALITY)) $(REP_3D_L)),\
-  $(eval $(call rep_box,box3d,a$(REP_ALPHA)_$(REP_3D_L)x$(REP_3D_L)x$(l),$(REP_SEEDS2_$(QUALITY)),\
+  $(eval $(call rep_box,box3d,a$(REP_ALPHA)_$(REP_3D_L)x$(REP_3D_L)x$(l),$(REP_SEEDS3_$(QUALITY)),\
     --d 3 --alpha $(REP_ALPHA) --density $(REP_DENSITY) --L1 $(REP_3D_L) --L2 $(REP_3D_L) --L3 $(l) \
     --collisions-per-particle $(shell awk "BEGIN { printf \"%d\", $(REP_C3) / $(l) + 0.5 }") --transient $(REP_T3))))
 
