@@ -15,11 +15,64 @@ CHECK_TAP += tests/test-ed-parallel.sh
 # Progress lines only on a terminal (a pseudo-terminal from script(1), util-linux).
 CHECK_TAP += tests/test-ed-progress.sh
 
+# ---------------------------------------------------------------- parameters
+# What the figures and the check table simulate (Sections 6.15, 6.17): edit a
+# line here and make remakes that figure's data, nothing else.  X_quick and
+# X_paper are the two qualities (QUALITY=paper runs are ten times longer).
+# the check table: its measured lengths (collisions, realizations) times this
+ED_CHECKS_LENGTHS_quick := 1
+ED_CHECKS_LENGTHS_paper := 10
+# series: a cooling run (Haff's law) and a steady run in the square box of
+# N = 400 disks at n sigma^2 = 0.025
+ED_SERIES_ALPHA := 0.85
+ED_SERIES_COOLING_CPP := 200
+ED_SERIES_TRANSIENT := 20
+ED_SERIES_CPP_quick := 2000
+ED_SERIES_CPP_paper := 20000
+# eos: P/(nT) against density, elastic and inelastic, in boxes of N disks
+# (their sides grow with the density: they shear where longer than 2 pi/k_m)
+# and in stable boxes of side L mean free paths (2 pi/4 = 1.7 k_m at 0.85)
+ED_EOS_ALPHA := 0.85
+ED_EOS_N := 400
+ED_EOS_L := 4
+ED_EOS_TRANSIENT := 20
+ED_EOS_CPP_quick := 200
+ED_EOS_CPP_paper := 2000
+# tradeoff: the error of f1 against CPU time (100 to 3.2 CPP collisions per
+# particle), the rate against the cell width (CPP/50) and the rescaling interval (CPP)
+ED_TRADEOFF_ALPHA := 0.85
+ED_TRADEOFF_CPP_quick := 1000
+ED_TRADEOFF_CPP_paper := 10000
+# shear: RUNS realizations of three boxes to s = S_MAX
+ED_SHEAR_ALPHA := 0.85
+ED_SHEAR_S_MAX := 60
+ED_SHEAR_RUNS_quick := 16
+ED_SHEAR_RUNS_paper := 160
+# scaling: measured collisions per size, loads per latency measurement
+ED_SCALING_COLLISIONS_quick := 1e6
+ED_SCALING_COLLISIONS_paper := 4e6
+ED_SCALING_LOADS_quick := 1e6
+ED_SCALING_LOADS_paper := 4e6
+# modes: the elastic gas in a square box of side L mean free paths
+ED_MODES_L := 4
+ED_MODES_TRANSIENT := 20
+ED_MODES_CPP_quick := 20000
+ED_MODES_CPP_paper := 200000
+
+ED_FIG_series = --alpha $(ED_SERIES_ALPHA) --cooling-collisions-per-particle $(ED_SERIES_COOLING_CPP) \
+  --transient $(ED_SERIES_TRANSIENT) --collisions-per-particle $(ED_SERIES_CPP_$(QUALITY))
+ED_FIG_eos = --alpha $(ED_EOS_ALPHA) --N $(ED_EOS_N) --L $(ED_EOS_L) --transient $(ED_EOS_TRANSIENT) \
+  --collisions-per-particle $(ED_EOS_CPP_$(QUALITY))
+ED_FIG_tradeoff = --alpha $(ED_TRADEOFF_ALPHA) --collisions-per-particle $(ED_TRADEOFF_CPP_$(QUALITY))
+ED_FIG_shear = --alpha $(ED_SHEAR_ALPHA) --s-max $(ED_SHEAR_S_MAX) --runs $(ED_SHEAR_RUNS_$(QUALITY))
+ED_FIG_scaling = --collisions $(ED_SCALING_COLLISIONS_$(QUALITY)) --loads $(ED_SCALING_LOADS_$(QUALITY))
+ED_FIG_modes = --L $(ED_MODES_L) --transient $(ED_MODES_TRANSIENT) --collisions-per-particle $(ED_MODES_CPP_$(QUALITY))
+
 $(DATA)/checks/ed.tsv: $(ED) | $(DATA)/checks
-	$(ED) checks --quality $(QUALITY) --out $@
+	$(ED) checks --quality $(QUALITY) --lengths $(ED_CHECKS_LENGTHS_$(QUALITY)) --out $@
 
 $(DATA)/ed_%.tsv $(DATA)/gp/ed_%.gp &: $(ED) | $(DATA)/gp
-	$(ED) figure --quality $(QUALITY) --name $* --out $(DATA)/ed_$*.tsv --gp $(DATA)/gp/ed_$*.gp --fig $(FIG)/ed_$*
+	$(ED) figure --quality $(QUALITY) --name $* $(ED_FIG_$*) --out $(DATA)/ed_$*.tsv --gp $(DATA)/gp/ed_$*.gp --fig $(FIG)/ed_$*
 
 # ---------------------------------------------------------------- bench
 # Collisions per CPU second, ns per collision and peak memory for the benchmark
