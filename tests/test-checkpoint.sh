@@ -10,14 +10,10 @@
 # summary the uninterrupted run printed.  Binaries: $WB_BIN (else build/bin).
 # A few seconds.  Support code: explains no physics.
 set -u
-WB_BIN=${WB_BIN:-build/bin}
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 ed=$WB_BIN/ed
-t=0
-ok()  { t=$((t + 1)); echo "ok $t - $*"; }
-nok() { t=$((t + 1)); echo "not ok $t - $*"; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-values() { awk -F '\t' '!/^#/ && $1 !~ /^(cpu_seconds|collisions_per_second|ns_per_collision|peak_rss_kb)$/' "$1"; }
+wb_tmpdir
 
 run="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 200 --transient 10 --seed 3"
 # shellcheck disable=SC2086

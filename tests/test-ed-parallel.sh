@@ -8,26 +8,20 @@
 # make it exit non-zero and leave no merged.tsv.  Binaries: $WB_BIN (make check
 # sets it), else build/bin.  About a second.  Support code: explains no physics.
 set -u
-WB_BIN=${WB_BIN:-build/bin}
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 export WB_BIN                                 # parallel.sh takes ed from it too
 ed=$WB_BIN/ed
 par=tools/ed/parallel.sh
-t=0
-ok()  { t=$((t + 1)); echo "ok $t - $*"; }
-nok() { t=$((t + 1)); echo "not ok $t - $*"; }
-check() { if [ "$1" = 0 ]; then shift; ok "$@"; else shift; nok "$@"; fi; }
 
 if ! command -v parallel >/dev/null 2>&1; then
   nok "GNU parallel is not installed: run make deps (as root) to install the Debian package parallel"
   exit 0
 fi
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+wb_tmpdir
 
 opts="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 50 --transient 5"
 nreal=3
-# The name<TAB>value lines of a summary without the ones that measure time.
-values() { awk -F '\t' '!/^#/ && $1 !~ /^(cpu_seconds|collisions_per_second|ns_per_collision|peak_rss_kb)$/' "$1"; }
 # same A B: exit 0 when the two summaries have the same non-timing values and
 # at least one line (an empty file equals an empty file, which proves nothing).
 same() { [ -s "$1" ] && [ -s "$2" ] && values "$1" > "$tmp/a" && values "$2" > "$tmp/b" && [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; }

@@ -6,15 +6,14 @@
 # Binaries: $WB_BIN (make check sets it), else build/bin.  About a second.
 # Support code: explains no physics.
 set -u
-ed=${WB_BIN:-build/bin}/ed
-t=0
-check() { t=$((t + 1)); if [ "$1" = 0 ]; then echo "ok $t - $2"; else echo "not ok $t - $2"; fi; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
+ed=$WB_BIN/ed
+wb_tmpdir
 run="$ed --d 2 --alpha 0.85 --density 0.025 --L1 3 --L2 3 --collisions-per-particle 1500 --transient 1500 --progress 0.05"
 
 if ! script -qec true /dev/null > /dev/null 2>&1; then    # a chroot without /dev/pts, say
-  for k in 1 2 3 4; do t=$((t + 1)); echo "ok $t # SKIP no pseudo-terminal can be made here (script: failed)"; done
+  for k in 1 2 3 4; do skip "no pseudo-terminal can be made here (script: failed)"; done
 else
 
 script -qec "$run > $tmp/out.tsv" /dev/null > "$tmp/tty.txt" 2>&1

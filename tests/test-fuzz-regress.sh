@@ -6,22 +6,20 @@
 # tests/fuzz/replay.c.  Programs: $WB_FUZZ (mk/fuzz.mk exports it), else
 # the fuzz folder beside $WB_BIN.  Seconds.  Support code.
 set -u
-WB_BIN=${WB_BIN:-build/bin}
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 dir=${WB_FUZZ:-$(dirname "$WB_BIN")/fuzz}
-t=0
-tmp=$(mktemp)
-trap 'rm -f "$tmp"' EXIT
-for target in opts summary ckpt; do
+wb_tmpdir
+for target in opts summary ckpt table; do
   prog=$dir/replay-$target
-  t=$((t + 1))
-  if [ ! -x "$prog" ]; then echo "not ok $t - $target: $prog is not built (make check builds it)"; continue; fi
+  if [ ! -x "$prog" ]; then nok "$target: $prog is not built (make check builds it)"; continue; fi
   dirs=""
   for d in tests/fuzz/corpus/$target tests/fuzz/regress/$target; do [ -d "$d" ] && dirs="$dirs $d"; done
   n=$(find $dirs -type f 2>/dev/null | wc -l)
   # shellcheck disable=SC2086
-  if [ -n "$dirs" ] && "$prog" $dirs > /dev/null 2> "$tmp"; then
-    echo "ok $t - fuzz harness $target replays its $n seed and regression inputs without a crash or a sanitizer report"
+  if [ -n "$dirs" ] && "$prog" $dirs > /dev/null 2> "$tmp/err"; then
+    ok "fuzz harness $target replays its $n seed and regression inputs without a crash or a sanitizer report"
   else
-    echo "not ok $t - fuzz harness $target crashed on an input: $(grep -m1 -E 'ERROR|runtime error|Assertion|abort' "$tmp")"
+    nok "fuzz harness $target crashed on an input: $(grep -m1 -E 'ERROR|runtime error|Assertion|abort' "$tmp/err")"
   fi
 done

@@ -3,11 +3,12 @@
 # catch.  Each fixture is a chapter with one defect; lint must report it.
 # Support code: explains no physics.
 set -u
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
+wb_tmpdir
 fence='```'
 expect_bad() {  # name, file
-  if tests/lint-chapters.sh "$2" | grep -q '^not ok'; then echo "ok - lint rejects $1"; else echo "not ok - lint accepts $1"; fi
+  if tests/lint-chapters.sh "$2" | grep -q '^not ok'; then ok "lint rejects $1"; else nok "lint accepts $1"; fi
 }
 printf '%sc\n<<x.c>>=\nint x;\n@\n%s\n%sc\n<<stray chunk>>=\nint y;\n@\n%s\n' "$fence" "$fence" "$fence" "$fence" > "$tmp/orphan.md"
 expect_bad "an orphan root chunk" "$tmp/orphan.md"
@@ -18,7 +19,7 @@ expect_bad "a chunk not closed before its fence" "$tmp/unclosed.md"
 printf '%sc\nint x;\n%s\n' "$fence" "$fence" > "$tmp/nochunk.md"
 expect_bad "a code fence without a chunk" "$tmp/nochunk.md"
 printf '%sc\n<<x.c>>=\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/good.md"
-if tests/lint-chapters.sh "$tmp/good.md" | grep -q '^not ok'; then echo "not ok - lint rejects a good chapter"; else echo "ok - lint accepts a good chapter"; fi
+if tests/lint-chapters.sh "$tmp/good.md" | grep -q '^not ok'; then nok "lint rejects a good chapter"; else ok "lint accepts a good chapter"; fi
 # Includes: support headers, and headers of this or an earlier chapter (no cycle, no reaching forward).
 printf '%sc\n<<x.c>>=\n#include "ed.h"\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/00-early.md"
 expect_bad "a module that includes a later chapter's header" "$tmp/00-early.md"
@@ -27,22 +28,22 @@ expect_bad "a module (not a test driver) that includes wb_test.h" "$tmp/wbtest.m
 printf '%sc\n<<x.c>>=\n#include "nowhere.h"\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/nowhere.md"
 expect_bad "an include of a header no chapter roots" "$tmp/nowhere.md"
 printf '%sc\n<<test_x.c>>=\n#include "hcs.h"\n#include "wb_test.h"\n#include "wb_cmd.h"\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/99-late.md"
-if tests/lint-chapters.sh "$tmp/99-late.md" | grep -q '^not ok'; then echo "not ok - lint rejects a test driver including an earlier chapter's, wb_test.h and a support header"; else echo "ok - lint accepts a test driver including an earlier chapter's, wb_test.h and a support header"; fi
+if tests/lint-chapters.sh "$tmp/99-late.md" | grep -q '^not ok'; then nok "lint rejects a test driver including an earlier chapter's, wb_test.h and a support header"; else ok "lint accepts a test driver including an earlier chapter's, wb_test.h and a support header"; fi
 # The check tables cite the paper's labels: a made-up one is caught, a real one with a qualifier passes.
 printf 'x.a\teq:nowhere\td\t1\t1\t0\tPASS\n' > "$tmp/badlabel.tsv"
-if tests/check-tables.sh "$tmp/badlabel.tsv" | grep -q '^not ok.*not a label of the paper: eq:nowhere'; then echo "ok - check-tables rejects a label the paper does not have"; else echo "not ok - check-tables accepts eq:nowhere"; fi
+if tests/check-tables.sh "$tmp/badlabel.tsv" | grep -q '^not ok.*not a label of the paper: eq:nowhere'; then ok "check-tables rejects a label the paper does not have"; else nok "check-tables accepts eq:nowhere"; fi
 printf 'x.b\teq:km, appen:1 a2\td\t1\t1\t0\tPASS\n' > "$tmp/goodlabel.tsv"
-if tests/check-tables.sh "$tmp/goodlabel.tsv" | grep -q '^ok'; then echo "ok - check-tables accepts real labels with a qualifier"; else echo "not ok - check-tables rejects eq:km, appen:1 a2"; fi
+if tests/check-tables.sh "$tmp/goodlabel.tsv" | grep -q '^ok'; then ok "check-tables accepts real labels with a qualifier"; else nok "check-tables rejects eq:km, appen:1 a2"; fi
 # The list of labels is the paper's, where the paper is at hand.
 tex=${WB_PAPER_TEX:-../shared/paper/hcs-casimir.tex}
 if [ -f "$tex" ]; then
   grep -v '^#' tests/paper-labels.txt > "$tmp/listed"
   grep -o '\\label{[^}]*}' "$tex" | sed 's/\\label{\(.*\)}/\1/; s/ //g' > "$tmp/labels"
   if cmp -s "$tmp/listed" "$tmp/labels"; then
-    echo "ok - tests/paper-labels.txt lists the labels of $tex"
+    ok "tests/paper-labels.txt lists the labels of $tex"
   else
-    echo "not ok - tests/paper-labels.txt differs from the labels of $tex"
+    nok "tests/paper-labels.txt differs from the labels of $tex"
   fi
 else
-  echo "ok - # SKIP the paper's source is not at $tex (set WB_PAPER_TEX)"
+  skip "the paper's source is not at $tex (set WB_PAPER_TEX)"
 fi

@@ -13,19 +13,9 @@
 # Which files were remade is read from their times (newer than a marker).
 # Support code: explains no physics.
 set -u
-# the scratch clone is built by its own make: not with the SAN=1 (or any other
-# variable) the outer make check passes down in MAKEFLAGS
-unset MAKEFLAGS MFLAGS MAKELEVEL
-if ! git rev-parse --git-dir >/dev/null 2>&1; then
-  echo "ok - # SKIP not a git checkout: no scratch clone to edit"
-  exit 0
-fi
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-r=$tmp/r
-git clone -q . "$r" 2>/dev/null || { echo "not ok - git clone of the checkout failed"; exit 0; }
-# the make that runs this test passes its flags and variables (SAN=1, ...) on: not here
-unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
+scratch_clone   # shellcheck disable=SC2119
 F=figures/quick D=data/quick
 goals="$F/hcs_coefficients_d2.png $F/hcs_coefficients_d3.png $F/hcs_cancellation.png $F/hcs_cooling.png \
   $F/hcs_physical.png $D/checks/hcs.tsv $F/el_errors.png $D/checks/elastic.tsv"
@@ -33,11 +23,8 @@ mk() { make -C "$r" -j2 --no-print-directory SAN=0 $goals > "$tmp/log" 2>&1; }
 mark() { sleep 1; touch "$tmp/marker"; }
 # the data and figure files remade since the marker, one line, sorted
 remade() { (cd "$r" && find data/quick figures/quick -type f -newer "$tmp/marker" | sort | tr '\n' ' '); }
-is() {  # name, got, want
-  if [ "$2" = "$3" ]; then echo "ok - $1"; else echo "not ok - $1: got '$2', want '$3'"; fi
-}
 if ! mk; then
-  echo "not ok - the first build of chapters 1 and 3 in the clone failed (see its log below)"
+  nok "the first build of chapters 1 and 3 in the clone failed (see its log below)"
   sed 's/^/# /' "$tmp/log" | tail -20
   exit 0
 fi

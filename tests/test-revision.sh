@@ -5,18 +5,11 @@
 # the revisions of the tables it was made from, not its own.
 # Support code: explains no physics.
 set -u
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-if ! git rev-parse --git-dir >/dev/null 2>&1; then
-  echo "ok - # SKIP not a git checkout: no revision to test"
-  exit 0
-fi
-git clone -q --shared . "$tmp/r" 2>/dev/null || { echo "not ok - git clone of the checkout failed"; exit 0; }
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
+scratch_clone --shared
 rev() { make -s --no-print-directory -C "$tmp/r" --eval='print-rev: ; @echo $(REV)' print-rev; }
 head=$(git -C "$tmp/r" rev-parse --short HEAD)
-is() {  # name, got, want
-  if [ "$2" = "$3" ]; then echo "ok - $1"; else echo "not ok - $1: got '$2', want '$3'"; fi
-}
 is "a clean checkout is its commit" "$(rev)" "$head"
 echo x >> "$tmp/r/paper.md"
 for f in "$tmp"/r/data/paper/checks/*.tsv "$tmp"/r/figures/paper/*.png; do [ -f "$f" ] && echo x >> "$f" && break; done

@@ -7,15 +7,10 @@
 # --checkpoint: exit at once with 130 (143), no --out file, no temporary.
 # Binaries: $WB_BIN (else build/bin).  About 15 s.  Support code.
 set -u
-WB_BIN=${WB_BIN:-build/bin}
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 ed=$WB_BIN/ed
-t=0
-ok()  { t=$((t + 1)); echo "ok $t - $*"; }
-nok() { t=$((t + 1)); echo "not ok $t - $*"; }
-check() { if [ "$1" = 0 ]; then shift; ok "$@"; else shift; nok "$@"; fi; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-values() { awk -F '\t' '!/^#/ && $1 !~ /^(cpu_seconds|collisions_per_second|ns_per_collision|peak_rss_kb)$/' "$1"; }
+wb_tmpdir
 ms() { echo $(( $(date +%s%N) / 1000000 )); }
 
 # A run of a few seconds (N = 20 disks... no: L1 = 4, L2 = 2 at n = 0.025).

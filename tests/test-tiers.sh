@@ -5,7 +5,8 @@
 # (../figures/TIER/...) only if the figure's caption names its tier.  The
 # woven book adds the tier and revision to every caption (src/book/book.lua);
 # this keeps the Markdown a reader sees on GitHub honest too.
-n=0
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 for c in chapters/*.md; do
   bad=$(awk '
     function flush() { for (i = 1; i <= nf; i++) if ((ft[i] == "paper" && q["quick"]) || (ft[i] == "quick" && q["paper"]))
@@ -15,6 +16,5 @@ for c in chapters/*.md; do
     { s = $0; while (match(s, /check="(paper|quick):/)) { t = substr(s, RSTART + 7, 5); q[t] = 1; s = substr(s, RSTART + RLENGTH) } }
     /^!\[.*\]\(\.\.\/figures\/(paper|quick)\// { nf++; ft[nf] = ($0 ~ /figures\/paper\//) ? "paper" : "quick"; fc[nf] = $0; sub(/\)$/, "", fc[nf]); fn[nf] = fc[nf]; sub(/.*\//, "", fn[nf]); sub(/\].*/, "", fc[nf]) }
     END { flush() }' "$c")
-  n=$((n + 1))
-  if [ -z "$bad" ]; then echo "ok $n - $c: no section mixes tiers unannounced"; else echo "not ok $n - $c: $bad"; fi
+  if [ -z "$bad" ]; then ok "$c: no section mixes tiers unannounced"; else nok "$c: $bad"; fi
 done

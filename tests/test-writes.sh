@@ -8,17 +8,12 @@
 # file and checkpoint stay byte for byte as they were.
 # Binaries: $WB_BIN (else build/bin).  A few seconds.  Support code.
 set -u
-WB_BIN=${WB_BIN:-build/bin}
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 ed=$(cd "$(dirname "$WB_BIN/ed")" && pwd)/ed
-t=0
-ok()  { t=$((t + 1)); echo "ok $t - $*"; }
-nok() { t=$((t + 1)); echo "not ok $t - $*"; }
-check() { if [ "$1" = 0 ]; then shift; ok "$@"; else shift; nok "$@"; fi; }
-tmp=$(mktemp -d)
 mnt=""
-cleanup() { [ -n "$mnt" ] && umount "$mnt" 2>/dev/null; rm -rf "$tmp"; }
-trap cleanup EXIT
-values() { awk -F '\t' '!/^#/ && $1 !~ /^(cpu_seconds|collisions_per_second|ns_per_collision|peak_rss_kb)$/' "$1"; }
+on_exit() { [ -n "$mnt" ] && umount "$mnt" 2>/dev/null; }
+wb_tmpdir
 small="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 100 --transient 5"
 
 # --- eight writers, one --out ------------------------------------------------
@@ -37,18 +32,60 @@ for round in 1 2 3; do
   hseed=$(sed -n 's/^# seed: //p' "$tmp/shared.tsv")
   bseed=$(awk -F '\t' '$1 == "seed" { print $2 }' "$tmp/shared.tsv")
   sseed=$(sed -n 's/^# seed: //p' "$tmp/shared-series.tsv")
-  if [ $match != 1 ] || [ "$hseed" != "$bseed" ] || [ -z "$sseed" ] || ls "$tmp"/*.tmp* >/dev/null 2>&1; then
-    bad=$((bad + 1)); echo "# round $round: $match matching summaries, header seed $hseed, body seed $bseed"
+  # the series must be the whole series of the run its header names: that run again, alone
+  # shellcheck disable=SC2086
+  [ -n "$sseed" ] && $ed $small --seed "$sseed" --series "$tmp/alone-series.tsv" > /dev/null 2>&1
+  if [ $match != 1 ] || [ "$hseed" != "$bseed" ] || [ -z "$sseed" ] || ls "$tmp"/*.tmp* >/dev/null 2>&1 ||
+     [ "$(grep -v '^#' "$tmp/shared-series.tsv")" != "$(grep -v '^#' "$tmp/alone-series.tsv")" ]; then
+    bad=$((bad + 1)); echo "# round $round: $match matching summaries, header seed $hseed, body seed $bseed, series of seed $sseed"
   fi
 done
-check $bad "eight runs writing one --out and one --series at once, three times: each time exactly one run's complete file, no temporary left"
+check $bad "eight runs writing one --out and one --series at once, three times: each time exactly one run's complete file (the series that run writes alone), no temporary left"
+
+# --- make -j2 of the tier (1) ---------------------------------------------------------
+# (1) Every recipe of the tier -- its exact commands, as make runs them, are the
+# command stamps $B/cmd/QUALITY/*.cmd (Makefile, "parameters") -- writes its
+# files by a program's --out, --gp, --series or --modes (wb_data: a unique
+# temporary, renamed) or by "> X.tmp && mv X.tmp X", never into a file in
+# place, and no file is written by two recipes: so no two jobs of make -j2
+# write one file, and no job reads another's half-written file.
+cmds=$(dirname "$WB_BIN")/cmd
+if ! ls "$cmds"/*/*.cmd > /dev/null 2>&1; then
+  nok "no command stamps in $cmds (make figures writes them)"
+else
+  # shellcheck disable=SC2016
+  find "$cmds" -name '*.cmd' | sort | xargs awk '
+    FNR == 1 { n++ }
+    { line = $0; sub(/\\$/, "", line); cmd[FILENAME] = cmd[FILENAME] " " line }
+    END {
+      for (f in cmd) {
+        k = split(cmd[f], w, /[ \t]+/)
+        for (i = 1; i < k; i++) {
+          if (w[i] ~ /\/bin\/[a-z]+$/) prog = w[i]
+          if (w[i] ~ /^--(out|gp|series)$/ || (w[i] == "--modes" && prog ~ /\/ed$/)) writes(w[i + 1], f)   # repro --modes reads
+          else if (w[i] == ">" && w[i + 1] != "/dev/null") {
+            if (w[i + 1] !~ /\.tmp$/ || w[i + 2] != "&&" || w[i + 3] != "mv" || w[i + 4] != w[i + 1]) { print "# in place: " w[i + 1] " (" f ")"; bad++ }
+            else writes(w[i + 5], f)
+          }
+        }
+      }
+      for (p in by) { files++; if (nw[p] > 1) { print "# written by " nw[p] " recipes: " p; bad++ } }
+      printf "%d %d %d\n", bad, n, files
+    }
+    function writes(p, f) { if (!((p, f) in seen)) { seen[p, f] = 1; nw[p]++ }; by[p] = 1 }' > "$tmp/recipes"
+  read -r bad nrec nfiles <<EOF
+$(tail -n 1 "$tmp/recipes")
+EOF
+  grep '^#' "$tmp/recipes"
+  check "$bad" "the tier's $nrec recipes write their $nfiles files each by one recipe, through a temporary and a rename"
+fi
 
 # --- a file-size limit: EFBIG ---------------------------------------------------
 # shellcheck disable=SC2086
 $ed $small --seed 1 --out "$tmp/good.tsv" --checkpoint "$tmp/ck" --every 0 > /dev/null 2>&1
 cp "$tmp/good.tsv" "$tmp/good.before"; cp "$tmp/ck" "$tmp/ck.before"
 if ! command -v prlimit > /dev/null; then
-  echo "ok - # SKIP prlimit (util-linux) is not installed"
+  skip "prlimit (util-linux) is not installed"
 else
   # shellcheck disable=SC2086
   prlimit --fsize=1000 "$ed" $small --seed 2 --out "$tmp/good.tsv" > "$tmp/out" 2> "$tmp/err"; rc=$?
@@ -65,9 +102,9 @@ fi
 
 # --- a full disk: ENOSPC on a small tmpfs -------------------------------------
 if [ "$(id -u)" != 0 ]; then
-  echo "ok - # SKIP not root: no tmpfs can be mounted for the full-disk test"
+  skip "not root: no tmpfs can be mounted for the full-disk test"
 elif ! mkdir "$tmp/mnt" || ! mount -t tmpfs -o size=128k tmpfs "$tmp/mnt" 2>/dev/null; then
-  echo "ok - # SKIP mounting a tmpfs failed here"
+  skip "mounting a tmpfs failed here"
 else
   mnt=$tmp/mnt
   cp "$tmp/good.before" "$mnt/good.tsv"; cp "$tmp/ck.before" "$mnt/ck"
@@ -79,4 +116,27 @@ else
   check $(grep -q "could not write the checkpoint .*ck: No space left on device" "$tmp/err" && echo 0 || echo 1) "... the checkpoint writes were refused with their reason"
   check $(cmp -s "$mnt/good.tsv" "$tmp/good.before" && cmp -s "$mnt/ck" "$tmp/ck.before" && ! ls "$mnt"/*.tmp* >/dev/null 2>&1 && echo 0 || echo 1) \
     "... the earlier file and checkpoint are untouched, no temporary left"
+fi
+
+# --- make -j2 of the tier (2) ---------------------------------------------------------
+# make -j2 and make -j1 of a part of the tier -- ten ed runs (four of them
+# with --modes) and their merges, in a scratch clone, with this ed (-o: not
+# rebuilt) -- write the same files, value for value, and leave no temporary.
+# Last: outside a git checkout scratch_clone ends the script with a SKIP line.
+d1=data/quick/ed/fig1 d2=data/quick/ed/fig2
+part="$d1/a0.85_0.5x1.tsv $d1/a0.85_1x1.tsv $d2/a1_1x1.tsv $d2/a1_2x1.tsv $d2/a1_2x2.tsv $d2/a0.85_1x1.tsv $d2/a0.85_2x1.tsv $d2/a0.85_2x2.tsv"
+scratch_clone --shared
+mkdir -p "$r/build/bin" && cp "$ed" "$r/build/bin/ed"
+make_part() {  # N: make -jN of the part, its data moved to $tmp/jN
+  # shellcheck disable=SC2086
+  make -C "$r" -j"$1" --no-print-directory SAN=0 QUALITY=quick -o build/bin/ed $part > "$tmp/make$1.log" 2>&1 &&
+    mv "$r/data/quick" "$tmp/j$1"
+}
+if make_part 1 && make_part 2; then
+  tests/compare-data.sh "$tmp/j1" "$tmp/j2" > "$tmp/cmp"; rc=$?
+  n=$(find "$tmp/j2" -type f | wc -l)
+  check $([ $rc = 0 ] && [ "$n" = 24 ] && ! find "$tmp/j1" "$tmp/j2" -name '*.tmp*' | grep -q . && echo 0 || echo 1) \
+    "make -j2 and make -j1 of ten ed runs and their merges write the same $n files, no temporary: $(tail -n 1 "$tmp/cmp")"
+else
+  nok "make of a part of the tier in a scratch clone failed: $(tail -n 3 "$tmp"/make*.log | tr '\n' ' ' | head -c 300)"
 fi
