@@ -1,12 +1,15 @@
 #!/bin/bash
 # test-writes.sh -- TAP lines: crowded and full disks (issue 21, README "Data
 # safety").  Eight ed runs writing the same --out at once leave exactly one
-# run's complete file; a write that fails midway -- a file-size limit
-# (prlimit --fsize: EFBIG, SIGXFSZ ignored) or a full tmpfs (ENOSPC, mounted
-# here when root, else SKIP) -- gets one line naming the file and the
-# reason, exit 1, no summary on stdout, no temporary, and the earlier good
-# file and checkpoint stay byte for byte as they were.
-# Binaries: $WB_BIN (else build/bin).  A few seconds.  Support code.
+# run's complete file; make -j2 of the tier cannot mix two jobs' writes
+# (every recipe writes through a temporary and a rename, no file is written
+# by two recipes) and writes what make -j1 writes (a part of the tier, in a
+# scratch clone); a write that fails midway -- a file-size limit (prlimit
+# --fsize: EFBIG, SIGXFSZ ignored) or a full tmpfs (ENOSPC, mounted here
+# when root, else SKIP) -- gets one line naming the file and the reason,
+# exit 1, no summary on stdout, no temporary, and the earlier good file and
+# checkpoint stay byte for byte as they were.  Binaries: $WB_BIN (else
+# build/bin), the command stamps beside it.  About 20 s.  Support code.
 set -u
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
