@@ -12,29 +12,28 @@
 #     chapters given), so the module graph has no cycle and no chapter
 #     reaches forward.  A program (X_main.c) is never included.
 # Support code: explains no physics.
-n=0
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
 # header -> the chapter (file name) whose root it is
 headers=$(for c in chapters/*.md "$@"; do
   [ -f "$c" ] && noroots "$c" | sed -n "s|^<<\(.*\.h\)>>\$|\1 ${c##*/}|p"
 done | sort -u)
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-bad() { n=$((n + 1)); echo "not ok $n - $1"; }
 for c in "$@"; do
   roots=$(noroots "$c" | sed -n 's/^<<\(.*\)>>$/\1/p')
   orphans=$(printf '%s\n' "$roots" | grep -v -E '^[a-z0-9_]+\.[ch]$' | grep -v '^$' | tr '\n' ' ')
-  if [ -z "$orphans" ]; then ok "lint $c: every root chunk is a file"; else bad "lint $c: orphan root chunks: $orphans"; fi
+  if [ -z "$orphans" ]; then ok "lint $c: every root chunk is a file"; else nok "lint $c: orphan root chunks: $orphans"; fi
   warn=""
   for r in $roots; do
     w=$(notangle -R"$r" "$c" 2>&1 >/dev/null)
     [ -n "$w" ] && warn="$warn $r: $w"
   done
-  if [ -z "$warn" ]; then ok "lint $c: every root tangles without warnings"; else bad "lint $c: $warn"; fi
+  if [ -z "$warn" ]; then ok "lint $c: every root tangles without warnings"; else nok "lint $c: $warn"; fi
   fences=$(awk '
     /^```c[[:space:]]*$/ { if (infence) print NR ": fence opened twice"; infence = 1; first = 1; last = ""; next }
     /^```[[:space:]]*$/ && infence { if (last != "@") print NR ": chunk not closed with @ before the fence"; infence = 0; next }
     infence { if (first && $0 !~ /^<<.*>>=[[:space:]]*$/) print NR ": fence does not open with <<name>>="; first = 0; last = $0 }
     END { if (infence) print "end: unclosed fence" }' "$c")
-  if [ -z "$fences" ]; then ok "lint $c: every code fence is one well-formed chunk"; else bad "lint $c: $(echo $fences)"; fi
+  if [ -z "$fences" ]; then ok "lint $c: every code fence is one well-formed chunk"; else nok "lint $c: $(echo $fences)"; fi
   wrong=""
   for r in $roots; do
     for h in $(notangle -R"$r" "$c" 2>/dev/null | sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p'); do
@@ -49,5 +48,5 @@ for c in "$@"; do
       esac
     done
   done
-  if [ -z "$wrong" ]; then ok "lint $c: every include is support code or an earlier chapter's header"; else bad "lint $c:$wrong"; fi
+  if [ -z "$wrong" ]; then ok "lint $c: every include is support code or an earlier chapter's header"; else nok "lint $c:$wrong"; fi
 done
