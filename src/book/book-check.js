@@ -3,7 +3,8 @@
  * findings, one per line, into <pre id="book-check" hidden>, which
  * check-book.sh reads from the DOM that headless Chromium dumps:
  *   count KIND N [EXPECTED]   how many things of a kind were checked
- *   fail KIND DETAIL          a failure (missing image, dangling anchor, ...)
+ *   fail KIND DETAIL          a failure (missing image, dangling anchor,
+ *                             a display wider than the page, ...)
  *   link HREF                 a relative link to another file, checked by
  *                             check-book.sh against the files and their DOMs
  *   external HREF             a link off the site (counted, not followed)
@@ -82,6 +83,21 @@
       if (!skip) fail('math', 'stray $ in text: ' + node.nodeValue.slice(0, 80));
     }
     out.push('count math ' + maths.length + ' ' + meta('book-math'));
+
+    // overflow: no display equation, table or code block wider than its box
+    // (hidden behind a scroll bar) or running off the page, at the window
+    // width check-book.sh opens the page with
+    var W = document.documentElement.clientWidth;
+    var wide = document.querySelectorAll('math[display="block"], pre, table');
+    for (i = 0; i < wide.length; i++) {
+      var w = wide[i], rect = w.getBoundingClientRect();
+      if (w.id === 'book-check' || rect.width === 0) continue;
+      if (w.scrollWidth > w.clientWidth + 1 || rect.right > W + 1 || rect.left < -1) {
+        fail('overflow', w.tagName.toLowerCase() + ' ' + w.scrollWidth + 'px in ' + w.clientWidth + 'px: '
+             + (w.textContent || '').replace(/\s+/g, ' ').slice(0, 60));
+      }
+    }
+    out.push('count wide ' + wide.length);
 
     var box = document.getElementById('book-check');
     box.textContent = out.join('\n') + '\ndone\n';

@@ -231,9 +231,15 @@ local function chunk_pass(doc, labels_seen)
           l[#l + 1] = txt
         end
       end
-      lines[#lines + 1] = table.concat(l)
+      -- one block per source line, so that a line longer than the column
+      -- wraps (book.css) with its continuation indented past the line's own
+      -- indentation, instead of running off the page
+      local text = table.concat(l)
+      local lead = text:match("^ *")
+      if text == "" then text = " " end
+      lines[#lines + 1] = '<span class="cl"' .. (#lead > 0 and (' style="--ind:' .. #lead .. 'ch"') or "") .. ">" .. text .. "</span>"
     end
-    h[#h + 1] = '<pre class="chunk-code"><code>' .. table.concat(lines, "\n") .. "</code></pre>"
+    h[#h + 1] = '<pre class="chunk-code"><code>' .. table.concat(lines) .. "</code></pre>"
     local x = {}
     local u = uses[d.name]
     if u and #u > 0 then
@@ -551,14 +557,38 @@ local function paper_numbers()
   return NUMBERS
 end
 
+-- A label the prose already introduces with its word ("Eq. `eq:f1c`",
+-- "Eqs. `eq:cw`, `eq:cep1`", "Fig. `fig:1`") shows its number without the
+-- word ("Eq. (71)", not "Eq. Eq. (71)"); a bare label shows the word too.
 local function number_pass(doc)
   local nums = paper_numbers()
+  local words = { ["Eq."] = "Eq.", ["Eqs."] = "Eq.", ["Equation"] = "Eq.", ["Equations"] = "Eq.",
+                  ["Fig."] = "Fig.", ["Figs."] = "Fig.", ["Sec."] = "Sec.", ["Section"] = "Sec.",
+                  ["Appendix"] = "Appendix" }
   doc.blocks = doc.blocks:walk({
-    Code = function(c)
-      local num = nums[c.text]
-      if not num then return nil end
-      local attr = pandoc.Attr(c.attr.identifier, { "paper-label" }, { title = c.text })
-      return pandoc.Span({ pandoc.Str(num) }, attr)
+    Inlines = function(ils)
+      local word = nil -- the word the last Str introduced, while a list of labels runs
+      for i = 1, #ils do
+        local x = ils[i]
+        if x.t == "Str" then
+          local w = x.text:match("([%a.]+)$")
+          if w and words[w] then word = words[w]
+          elseif not (x.text == "," or x.text == "and" or x.text == "or" or x.text == "–") then word = nil end
+        elseif x.t == "Code" then
+          local num = nums[x.text]
+          if num then
+            local shown = num
+            if word and num:sub(1, #word + 1) == word .. " " then shown = num:sub(#word + 2) end
+            local attr = pandoc.Attr(x.attr.identifier, { "paper-label" }, { title = x.text })
+            ils[i] = pandoc.Span({ pandoc.Str(shown) }, attr)
+          else
+            word = nil
+          end
+        elseif x.t ~= "Space" and x.t ~= "SoftBreak" then
+          word = nil
+        end
+      end
+      return ils
     end,
   })
 end

@@ -13,6 +13,8 @@
 #   - math that did not render: fewer <math> elements than the Math elements
 #     of the source, one that is not a laid-out MathMLElement, a math span
 #     pandoc could not convert, or a "$" left in the prose;
+#   - a display equation, table or code block wider than its box (behind a
+#     scroll bar) or running off the page, both runs at a 1200x1600 window;
 #   - a resource (image, script, style sheet) loaded from off the site;
 #   - a page the self-check did not run on, a missing screenshot, a page not
 #     reachable from index.html by links.
@@ -38,7 +40,7 @@ if [ "${1:-}" = --page ]; then
   profile=$(mktemp -d)
   rc=0
   # shellcheck disable=SC2046
-  timeout 60 "$browser" $(chromium_flags) --user-data-dir="$profile" --dump-dom "$url" \
+  timeout 60 "$browser" $(chromium_flags) --user-data-dir="$profile" --window-size=1200,1600 --dump-dom "$url" \
     > "$domdir/$name.html" 2> "$domdir/$name.log" || rc=$?
   rm -rf "$profile"; profile=$(mktemp -d)
   # shellcheck disable=SC2046
@@ -148,6 +150,8 @@ for p in "$@"; do
   if [ "$m" != "$me" ]; then
     echo "not ok - book $name.html: $m <math> elements in the browser, $me math elements in the source"
   fi
+
+  report overflow "$(count wide 3) display equations, tables and code blocks fit the 1200-px window"
 
   s=$screens/$name.png
   if [ -s "$s" ] && [ "$(od -An -tx1 -N4 "$s" | tr -d ' ')" = "89504e47" ]; then

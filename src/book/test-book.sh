@@ -5,8 +5,9 @@
 # check-book.sh in headless Chromium, and a bad one with one defect of each
 # kind the browser check must catch (a missing image, a dangling anchor, a
 # link to a missing page, an unresolved chunk reference, math pandoc cannot
-# convert).  Also checks the manifest (the one-line summary from the first
-# italic paragraph, the check tables from the chapter's .mk), the chunk
+# convert, a display equation wider than the page).  Also checks the
+# manifest (the one-line summary from the first italic paragraph, the check
+# tables from the chapter's .mk), the chunk
 # cross-references of a repeated chunk name, and the figure copy with its
 # SVG link.  FIGDIR (default figures/quick, from WB_FIG) must hold
 # hcs_cooling.png and .svg.  Support code for the woven book.
@@ -71,6 +72,8 @@ cat > "$t/chapters/02-bad.md" <<'EOF'
 A [dangling anchor](#nowhere), a [missing page](no-such-page.html), a
 [missing fragment](01-good.html#no-such-id) and math $a \over b$.
 
+$$x_1+x_2+x_3+x_4+x_5+x_6+x_7+x_8+x_9+x_{10}+x_{11}+x_{12}+x_{13}+x_{14}+x_{15}+x_{16}+x_{17}+x_{18}+x_{19}+x_{20}+x_{21}+x_{22}+x_{23}+x_{24}+x_{25}+x_{26}+x_{27}+x_{28}+x_{29}+x_{30}+x_{31}+x_{32}+x_{33}+x_{34}+x_{35}+x_{36}+x_{37}+x_{38}+x_{39}+x_{40}$$
+
 ```c
 <<bad.c>>=
 <<a chunk nobody defines>>
@@ -127,4 +130,5 @@ caught "a link to a missing fragment of another page" "broken link 01-good.html#
 caught "an unresolved chunk reference" "unresolved <<a chunk nobody defines>>"
 caught "math pandoc could not convert" "math: not converted"
 caught "fewer <math> elements than the source has math" "<math> elements in the browser"
+caught "a display equation wider than the page" "overflow: math"
 expect "the index is checked and reaches every page" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book: every page is reachable"' - "$out"
