@@ -79,16 +79,19 @@ deps:
 # ---------------------------------------------------------------- tangling
 # $(B)/roots.mk lists every root chunk (a file name) of every chapter and the
 # rule that tangles it.  make rebuilds it, and restarts, when a chapter changes.
+# A chapter in parts (chapters/06a-ed-model.md, chapters/06b-ed-engine.md ...)
+# is tangled as one source: the parts of chapter NN are chapters/NN[!0-9]*.md.
 NO_BUILD_GOALS := clean deps
 ifeq ($(filter-out $(NO_BUILD_GOALS),$(or $(MAKECMDGOALS),all)),)
 else
 ifeq ($(WB_RECORD),)
 $(B)/roots.mk: $(CHAPTERS) | deps
 	@mkdir -p $(@D) $(B)/src
-	@for c in $(CHAPTERS); do \
-	  for r in $$(noroots $$c | sed -n 's/^<<\(.*\)>>$$/\1/p'); do \
+	@for n in $$(for c in $(CHAPTERS); do b=$${c#chapters/}; echo $${b%%[!0-9]*}; done | uniq); do \
+	  parts=$$(echo chapters/$$n[!0-9]*.md); \
+	  for r in $$(noroots $$parts | sed -n 's/^<<\(.*\)>>$$/\1/p'); do \
 	    echo "TANGLED += $(B)/src/$$r"; \
-	    echo "$(B)/src/$$r: $$c ; notangle -L -R'$$r' \$$< > \$$@.tmp && mv \$$@.tmp \$$@"; \
+	    echo "$(B)/src/$$r: $$parts ; notangle -L -R'$$r' \$$^ > \$$@.tmp && mv \$$@.tmp \$$@"; \
 	  done; \
 	done > $@.tmp && mv $@.tmp $@
 endif

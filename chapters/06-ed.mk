@@ -2,7 +2,7 @@
 # (event-driven simulation).  Included by the Makefile; $(B), $(DATA), $(FIG)
 # and $(QUALITY) come from it.
 ED := $(B)/bin/ed
-# GNU parallel runs tools/ed/parallel.sh (Section 6.14: many realizations,
+# GNU parallel runs tools/ed/parallel.sh (Section @sec:ed-realizations: many realizations,
 # locally or over ssh with --sshloginfile); tests/test-ed-parallel.sh runs it.
 PKGS += parallel
 
@@ -10,13 +10,13 @@ ED_FIGS := ed_series ed_eos ed_tradeoff ed_shear ed_scaling ed_modes
 FIGURES += $(patsubst %,$(FIG)/%.png,$(ED_FIGS))
 CHECKS += $(DATA)/checks/ed.tsv
 # tools/ed/parallel.sh run here, with and without an sshloginfile, against
-# the same seeds run serially (Section 6.14).
+# the same seeds run serially (Section @sec:ed-realizations).
 CHECK_TAP += tests/test-ed-parallel.sh
 # Progress lines only on a terminal (a pseudo-terminal from script(1), util-linux).
 CHECK_TAP += tests/test-ed-progress.sh
 
 # ---------------------------------------------------------------- parameters
-# What the figures and the check table simulate (Sections 6.15, 6.17): edit a
+# What the figures and the check table simulate (Sections @sec:ed-checks, @sec:ed-figures): edit a
 # line here and make remakes that figure's data, nothing else.  X_quick and
 # X_paper are the two qualities (QUALITY=paper runs are ten times longer).
 # the check table: its measured lengths (collisions, realizations) times this
@@ -76,7 +76,7 @@ $(DATA)/ed_%.tsv $(DATA)/gp/ed_%.gp &: $(ED) | $(DATA)/gp
 
 # ---------------------------------------------------------------- bench
 # Collisions per CPU second, ns per collision and peak memory for the benchmark
-# sizes (ed bench, Section 6.17): first one realization at a time, then two
+# sizes (ed bench, Section @sec:ed-cost): first one realization at a time, then two
 # at once, as make -j2 runs the paper's realizations on this 2-core machine.
 BENCH += bench-ed
 .PHONY: bench-ed

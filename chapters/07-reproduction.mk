@@ -159,7 +159,7 @@ $(DATA)/checks/repro.tsv: $(REPRO) $(REP_ALL_SUMMARIES) $(REP_VERIFIED) | $(DATA
 	  --modes $(REP_MODES_DIRS) --box3d $(DATA)/ed/box3d --out $@
 
 # make paper-data: the only target that runs the paper-quality simulations
-# (chapter 7, Section 7.10 gives the cost of each part; make -j2 paper-data),
+# (chapter 7, Section @sec:rep-cost gives the cost of each part; make -j2 paper-data),
 # then writes the manifest with the revisions of ed that wrote the runs.
 .PHONY: paper-data
 paper-data:

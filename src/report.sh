@@ -44,7 +44,17 @@ echo "| claim | in the paper | status | evidence | rows |"
 echo "|---|---|---|---|---|"
 cat "$@" | awk -F '\t' -v nums="$nums" -v claims=chapters/claims.tsv '
   function md(s) { gsub(/[][\\`*_^~<>$|]/, "\\\\&", s); return s }
-  function num(l,   w) { w = l; sub(/ .*/, "", w); return (w in eq) ? eq[w] : l }
+  # one label or several, comma-separated: "Eq. (49), (55)"
+  function num(l,   w, k, i, out, x) {
+    k = split(l, w, ","); out = ""
+    for (i = 1; i <= k; i++) {
+      x = w[i]; sub(/^ +/, "", x); sub(/ .*/, "", x)
+      x = (x in eq) ? eq[x] : w[i]
+      if (i > 1 && x ~ /^Eq\. /) sub(/^Eq\. /, "", x)
+      out = out (i > 1 ? ", " : "") x
+    }
+    return out
+  }
   BEGIN { while ((getline line < nums) > 0) { split(line, a, "\t"); eq[a[1]] = a[2] } }
   /^#/ { next } { id[++n] = $1; st[$1] = $7; val[$1] = $4; ref[$1] = $5; desc[$1] = $3 }
   END {

@@ -1,7 +1,7 @@
 /* wb_memprobe.h -- how long this machine's memory makes a program wait: the
  * time of a load whose address depends on the load before it, against the
  * size of the memory such loads wander through.  Chapter 6 sets it beside
- * the cost of a collision against N (Section 6.17).  Support code: explains
+ * the cost of a collision against N (Section @sec:ed-cost).  Support code: explains
  * no physics. */
 #ifndef WB_MEMPROBE_H
 #define WB_MEMPROBE_H

@@ -33,6 +33,16 @@ printf '%sc\n<<x_state.h>>=\n/* Private to the x_* modules. */\nint x_n;\n@\n%s\
 expect_bad "a program that includes a private header" "$tmp/private-main.md"
 printf '%sc\n<<test_x.c>>=\n#include "hcs.h"\n#include "wb_test.h"\n#include "wb_cmd.h"\nint x;\n@\n%s\n' "$fence" "$fence" > "$tmp/99-late.md"
 if tests/lint-chapters.sh "$tmp/99-late.md" | grep -q '^not ok'; then nok "lint rejects a test driver including an earlier chapter's, wb_test.h and a support header"; else ok "lint accepts a test driver including an earlier chapter's, wb_test.h and a support header"; fi
+# Sections: numbered in order, cross-references to labels some heading has;
+# a chapter in parts is linted as one source (a chunk of part b used in part a).
+printf '## 98.1 One {#sec:lint-one}\nSee Section @sec:lint-nowhere.\n' > "$tmp/98-badref.md"
+expect_bad "a cross-reference to a label no section has" "$tmp/98-badref.md"
+printf '## 97.2 Two {#sec:lint-two}\n' > "$tmp/97-order.md"
+expect_bad "sections numbered out of order" "$tmp/97-order.md"
+mkdir -p "$tmp/parts"
+printf '## 96.1 A {#sec:lint-a}\nAs Section @sec:lint-b shows.\n%sc\n<<p.c>>=\n<<defined in part b>>\n@\n%s\n' "$fence" "$fence" > "$tmp/parts/96a-one.md"
+printf '## 96.2 B {#sec:lint-b}\n%sc\n<<defined in part b>>=\nint p;\n@\n%s\n' "$fence" "$fence" > "$tmp/parts/96b-two.md"
+if tests/lint-chapters.sh "$tmp/parts/96a-one.md" "$tmp/parts/96b-two.md" | grep -q '^not ok'; then nok "lint rejects a chapter in two parts"; else ok "lint accepts a chapter in two parts, linted as one source"; fi
 # The check tables cite the paper's labels: a made-up one is caught, a real one with a qualifier passes.
 printf 'x.a\teq:nowhere\td\t1\t1\t0\tPASS\n' > "$tmp/badlabel.tsv"
 if tests/check-tables.sh "$tmp/badlabel.tsv" | grep -q '^not ok.*not a label of the paper: eq:nowhere'; then ok "check-tables rejects a label the paper does not have"; else nok "check-tables accepts eq:nowhere"; fi

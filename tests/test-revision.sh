@@ -15,7 +15,7 @@ echo x >> "$tmp/r/paper.md"
 for f in "$tmp"/r/data/paper/checks/*.tsv "$tmp"/r/figures/paper/*.png; do [ -f "$f" ] && echo x >> "$f" && break; done
 echo x > "$tmp/r/untracked-file"
 is "regenerated paper outputs and untracked files are not dirty" "$(rev)" "$head"
-echo "<!-- x -->" >> "$tmp/r/chapters/06-ed.md"
+echo "<!-- x -->" >> "$tmp/r/chapters/06a-ed-model.md"
 is "a changed chapter is dirty" "$(rev)" "$head-dirty"
 
 printf '# revision: abc1234\n# quality: paper\nx.a\tl\td\t1\t1\t0\tPASS\n' > "$tmp/a.tsv"

@@ -53,7 +53,9 @@
     for (i = 0; i < refs.length; i++) {
       var r = refs[i], name = r.getAttribute('data-chunk-name');
       if (r.classList.contains('chunk-unresolved')) { fail('chunkref', 'unresolved <<' + name + '>>'); continue; }
-      var t = document.getElementById((r.getAttribute('href') || '#').slice(1));
+      var h = r.getAttribute('href') || '#';
+      if (h.charAt(0) !== '#') continue; // a chunk of another part of the chapter: a link, checked as one
+      var t = document.getElementById(h.slice(1));
       if (!t || !t.classList.contains('chunk')) fail('chunkref', '<<' + name + '>> points to no chunk');
       else if (t.getAttribute('data-chunk-name') !== name) fail('chunkref', '<<' + name + '>> points to chunk ' + t.getAttribute('data-chunk-name'));
     }

@@ -14,12 +14,18 @@
 --   * For chapter pages: a box at the top lists the paper's equation labels
 --     (eq:...) the chapter cites, each linked to its first mention and to its
 --     check rows; the chapter's check rows follow as a table at the end.
+--   * A cross-reference to a section, @sec:label (a pandoc citation; the
+--     heading carries {#sec:label}), shows the section's number and links to
+--     it, on whatever page of the book the section is: the labels are read
+--     from the headings of every chapters/*.md.
 --   * The number of math elements is written into the metadata (book-math)
 --     so the browser check knows how many <math> elements to expect.
 -- Metadata read (strings): book-kind (chapter|index|report), book-source
 -- (the source .md, images are relative to it), book-out (the book folder),
 -- book-fig (figures folder of this quality), book-checks (space-separated
--- check-table paths).
+-- check-table paths), book-checks-here (yes: this page shows them; the
+-- other parts of a chapter in parts only read them), book-checks-page (the
+-- page that shows them).
 
 local stringify = pandoc.utils.stringify
 
@@ -153,14 +159,75 @@ local function highlight(s, st)
   return table.concat(out)
 end
 
-local function chunk_pass(doc, labels_seen)
-  -- pass 1: number the definitions, find first definitions and uses
+-- The chunk definitions of the fenced blocks of a file, in order.
+local function file_chunks(path)
+  local f = io.open(path, "r")
+  if not f then return {} end
+  local text = f:read("a")
+  f:close()
+  local defs, cur = {}, nil
+  for line in (text .. "\n"):gmatch("(.-)\n") do
+    if line:match("^```") then
+      if cur then
+        for _, d in ipairs(parse_chunks(table.concat(cur, "\n")) or {}) do defs[#defs + 1] = d end
+        cur = nil
+      else cur = {} end
+    elseif cur then cur[#cur + 1] = line end
+  end
+  return defs
+end
+
+-- The parts of a chapter in parts, chapters/NNa-x.md, chapters/NNb-y.md ...:
+-- the files of chapter NN in order; just the source for any other page.
+local function chapter_parts(source)
+  local dir, n = source:match("^(.-)([0-9]+)[^/0-9][^/]*%.md$")
+  if not n or dir:match("[^/]$") then return { source } end
+  local parts = {}
+  local p = io.popen("ls " .. (dir == "" and "." or dir) .. "/" .. n .. "[!0-9]*.md 2>/dev/null")
+  for path in p:lines() do parts[#parts + 1] = path:gsub("^%./", "") end
+  p:close()
+  return #parts > 0 and parts or { source }
+end
+
+local function chunk_pass(doc, labels_seen, source)
+  -- pass 1: number the definitions of the whole chapter (all its parts, so
+  -- a chunk of another part links to that part's page), find first
+  -- definitions and uses
   local blocks = {}        -- code block index -> list of defs
   local first = {}         -- name -> number of its first definition
   local all_defs = {}      -- name -> list of numbers
   local uses = {}          -- name -> list of numbers of chunks using it
+  local name_of = {}       -- number -> name
+  local page_of = {}       -- number -> the page (slug) of a chunk of another part
   local count = 0
   local nrefs, nunres = 0, 0
+  local here = source:match("([^/]+)%.md$")
+  local global, offset = {}, nil
+  for _, path in ipairs(chapter_parts(source)) do
+    local slug = path:match("([^/]+)%.md$")
+    if slug == here then offset = #global end
+    for _, d in ipairs(file_chunks(path)) do
+      global[#global + 1] = d
+      d.num = #global
+      if slug ~= here then page_of[d.num] = slug end
+    end
+  end
+  if not offset then global, offset = {}, 0 end
+  local function note(d)
+    name_of[d.num] = d.name
+    if not first[d.name] then first[d.name] = d.num; all_defs[d.name] = {} end
+    table.insert(all_defs[d.name], d.num)
+    for _, parts in ipairs(d.lines) do
+      for _, p in ipairs(parts) do
+        if p.ref then
+          uses[p.ref] = uses[p.ref] or {}
+          local u = uses[p.ref]
+          if u[#u] ~= d.num then u[#u + 1] = d.num end
+        end
+      end
+    end
+  end
+  count = offset
   doc.blocks = doc.blocks:walk({
     CodeBlock = function(cb)
       local defs = parse_chunks(cb.text)
@@ -168,32 +235,22 @@ local function chunk_pass(doc, labels_seen)
       for _, d in ipairs(defs) do
         count = count + 1
         d.num = count
-        if not first[d.name] then first[d.name] = count; all_defs[d.name] = {} end
-        table.insert(all_defs[d.name], count)
       end
       blocks[#blocks + 1] = defs
       -- mark the block so pass 2 finds its defs again
       return pandoc.CodeBlock(cb.text, pandoc.Attr("", { "book-chunk" }, { { "book-chunk-index", tostring(#blocks) } }))
     end
   })
-  for _, defs in ipairs(blocks) do
-    for _, d in ipairs(defs) do
-      for _, parts in ipairs(d.lines) do
-        for _, p in ipairs(parts) do
-          if p.ref then
-            uses[p.ref] = uses[p.ref] or {}
-            local u = uses[p.ref]
-            if u[#u] ~= d.num then u[#u + 1] = d.num end
-          end
-        end
-      end
-    end
-  end
-  local name_of = {}
-  for _, defs in ipairs(blocks) do for _, d in ipairs(defs) do name_of[d.num] = d.name end end
+  local nhere = count - offset
+  for i = 1, offset do note(global[i]) end
+  for _, defs in ipairs(blocks) do for _, d in ipairs(defs) do note(d) end end
+  for i = offset + nhere + 1, #global do note(global[i]) end
 
+  local function href(num)
+    return (page_of[num] and (page_of[num] .. ".html") or "") .. "#chunk-" .. num
+  end
   local function chunk_link(num, label)
-    return '<a class="chunk-link" href="#chunk-' .. num .. '">' .. label .. "</a>"
+    return '<a class="chunk-link" href="' .. href(num) .. '">' .. label .. "</a>"
   end
 
   -- pass 2: render
@@ -202,7 +259,7 @@ local function chunk_pass(doc, labels_seen)
     local is_first = first[d.name] == d.num
     h[#h + 1] = '<div class="chunk" id="chunk-' .. d.num .. '" data-chunk-name="' .. html_escape(d.name) .. '">'
     h[#h + 1] = '<div class="chunk-head"><span class="chunk-num">' .. d.num .. '</span> '
-      .. '<a class="chunk-name" href="#chunk-' .. first[d.name] .. '">&#x27E8;' .. html_escape(d.name) .. "&#x27E9;</a>"
+      .. '<a class="chunk-name" href="' .. href(first[d.name]) .. '">&#x27E8;' .. html_escape(d.name) .. "&#x27E9;</a>"
       .. (is_first and " &#x2261;" or " +&#x2261;") .. "</div>"
     local st = { comment = false }
     local lines = {}
@@ -213,7 +270,7 @@ local function chunk_pass(doc, labels_seen)
           nrefs = nrefs + 1
           local target = first[p.ref]
           if target then
-            l[#l + 1] = '<a class="chunk-ref" href="#chunk-' .. target .. '" data-chunk-name="' .. html_escape(p.ref) .. '">&#x27E8;'
+            l[#l + 1] = '<a class="chunk-ref" href="' .. href(target) .. '" data-chunk-name="' .. html_escape(p.ref) .. '">&#x27E8;'
               .. html_escape(p.ref) .. ' <span class="chunk-refnum">' .. target .. "</span>&#x27E9;</a>"
           else
             nunres = nunres + 1
@@ -271,7 +328,7 @@ local function chunk_pass(doc, labels_seen)
       return pandoc.RawBlock("html", table.concat(out, "\n"))
     end
   })
-  return count, nrefs, nunres
+  return nhere, nrefs, nunres
 end
 
 ------------------------------------------------------------------ images
@@ -443,7 +500,9 @@ local function label_pass(doc, seen)
   })
 end
 
-local function label_box(seen, rows)
+-- page: where the check table is ("" for this page, "SLUG.html" for the
+-- last part of a chapter in parts).
+local function label_box(seen, rows, page)
   local by_label = {}
   for _, r in ipairs(rows) do
     if not r.missing then
@@ -461,7 +520,7 @@ local function label_box(seen, rows)
       or ("<code>" .. lab .. "</code>")
     local rs = by_label[lab]
     if rs then
-      s = s .. ' <a class="eq-checks" href="#' .. row_id(rs[1]) .. '">' .. #rs .. (#rs == 1 and " check" or " checks") .. "</a>"
+      s = s .. ' <a class="eq-checks" href="' .. page .. '#' .. row_id(rs[1]) .. '">' .. #rs .. (#rs == 1 and " check" or " checks") .. "</a>"
     end
     items[#items + 1] = "<li>" .. s .. "</li>"
   end
@@ -469,7 +528,7 @@ local function label_box(seen, rows)
     "<p><strong>Paper equations cited in this chapter</strong> (labels of the paper's LaTeX source; each links to its first mention, and to its check rows):</p>",
     '<ul class="eq-list">' .. table.concat(items, "\n") .. "</ul>" }
   if #rows > 0 then
-    h[#h + 1] = '<p class="eq-summary"><a href="#equation-checks">Equation checks</a>: ' .. status_counts(rows) .. ".</p>"
+    h[#h + 1] = '<p class="eq-summary"><a href="' .. page .. '#equation-checks">Equation checks</a>: ' .. status_counts(rows) .. ".</p>"
   end
   h[#h + 1] = "</nav>"
   return table.concat(h, "\n")
@@ -593,6 +652,61 @@ local function number_pass(doc)
   })
 end
 
+------------------------------------------------------------------ sections
+-- "## 6.9 Title {#sec:ed-pressure}" in chapters/SLUG.md: sec:ed-pressure is
+-- section 6.9 on the page SLUG.html.
+local function section_labels()
+  if SECTIONS then return SECTIONS end
+  SECTIONS = {}
+  local p = io.popen("ls chapters/*.md 2>/dev/null")
+  for path in p:lines() do
+    local slug = path:match("([^/]+)%.md$")
+    local fence = false
+    for line in io.lines(path) do
+      if line:match("^```") then fence = not fence
+      elseif not fence then
+        local num, lab = line:match("^## ([%d.]+) .*{#(sec:[%w_%-]+)}%s*$")
+        if num then SECTIONS[lab] = { slug = slug, num = num } end
+      end
+    end
+  end
+  p:close()
+  return SECTIONS
+end
+
+-- @sec:label becomes the section's number, linked; an unknown label is
+-- left as written and counted (the chapter lint names it).
+local function section_pass(doc, source)
+  local secs = section_labels()
+  local here = source:match("([^/]+)%.md$")
+  local unknown = 0
+  doc.blocks = doc.blocks:walk({
+    -- a link written [text](#sec:label) goes to the page the section is on
+    Link = function(l)
+      local lab = l.target:match("^#(sec:[%w_%-]+)$")
+      if not lab then return nil end
+      local s = secs[lab]
+      if not s then unknown = unknown + 1; return nil end
+      if s.slug ~= here then l.target = s.slug .. ".html#" .. lab end
+      return l
+    end,
+    Cite = function(c)
+      local out = {}
+      for i, cit in ipairs(c.citations) do
+        local s = secs[cit.id]
+        if not s then unknown = unknown + 1; return nil end
+        if i > 1 then out[#out + 1] = pandoc.Str(", ") end
+        local href = (s.slug == here and "" or s.slug .. ".html") .. "#" .. cit.id
+        out[#out + 1] = pandoc.Link({ pandoc.Str(s.num) }, href, "", pandoc.Attr("", { "section-ref" }))
+      end
+      return out
+    end,
+  })
+  if unknown > 0 then
+    io.stderr:write(string.format("book.lua: %s: %d unknown section labels\n", source, unknown))
+  end
+end
+
 ------------------------------------------------------------------ main
 function Pandoc(doc)
   local meta = doc.meta
@@ -615,18 +729,21 @@ function Pandoc(doc)
   math_pass(doc)
   local seen = { set = {}, list = {}, anchor = {} }
   if kind == "chapter" then label_pass(doc, seen) end
-  local nchunks, nrefs, nunres = chunk_pass(doc, seen)
+  local nchunks, nrefs, nunres = chunk_pass(doc, seen, source)
   local quality = meta_string(meta, "book-quality")
   local checks = split_ws(meta_string(meta, "book-checks"))
   local datadir = checks[1] and pandoc.path.directory(pandoc.path.directory(checks[1])) or ("data/" .. quality)
   image_pass(doc, source, out, fig, quality, datadir)
 
   number_pass(doc)
+  section_pass(doc, source)
   if kind == "chapter" then
     local rows = read_checks(split_ws(meta_string(meta, "book-checks")))
-    local box = label_box(seen, rows)
+    local here_checks = meta_string(meta, "book-checks-here") == "yes"
+    local cpage = meta_string(meta, "book-checks-page")
+    local box = label_box(seen, rows, (here_checks or cpage == "") and "" or (cpage .. ".html"))
     if box then doc.blocks:insert(1, pandoc.RawBlock("html", box)) end
-    if #rows > 0 then
+    if #rows > 0 and here_checks then
       doc.blocks:insert(pandoc.Header(2, { pandoc.Str("Equation"), pandoc.Space(), pandoc.Str("checks") },
         pandoc.Attr("equation-checks")))
       doc.blocks:insert(pandoc.Para({ pandoc.Str("The rows of the check tables of this chapter at the " .. quality

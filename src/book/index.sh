@@ -17,7 +17,7 @@ cat "$here/intro.md"
 echo
 echo "## Chapters"
 echo
-awk -F '\t' '{ printf "%d. [%s](%s.html)  \n   %s\n", NR, $2, $1, $3 }' "$manifest"
+awk -F '\t' '{ printf "- [%s](%s.html)  \n  %s\n", $2, $1, $3 }' "$manifest"
 echo
 echo "Then the [reproduction report](paper.html) (\`paper.md\`): every check row of every chapter, and the errata."
 echo

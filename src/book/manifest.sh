@@ -7,11 +7,18 @@
 # with a single "*" and closes with "*"), joined onto one line, or the title
 # when there is none; check-tables lists, space-separated, the names of the
 # check tables its .mk file adds (every "checks/NAME.tsv" in
-# chapters/NN-slug.mk).  Support code for the woven book: explains no physics.
+# chapters/NN-slug.mk).  A chapter in parts (chapters/06a-ed-model.md,
+# chapters/06b-ed-engine.md ...) has one .mk, chapters/NN-*.mk, and its
+# check tables are listed on its last part, the page that shows them.
+# Support code for the woven book: explains no physics.
 set -eu
+num() { b=${1##*/}; echo "${b%%[!0-9]*}"; }
 for c in "$@"; do
   slug=$(basename "$c" .md)
-  mk="${c%.md}.mk"
+  n=$(num "$c")
+  shift
+  mk=$(ls "$(dirname "$c")/$n"[!0-9]*.mk 2>/dev/null | head -n 1)
+  [ $# -gt 0 ] && [ -n "$n" ] && [ "$(num "$1")" = "$n" ] && mk=""  # not the last part
   title=$(sed -n 's/^# *//p' "$c" | head -n 1)
   [ -n "$title" ] || title=$slug
   line=$(awk '
@@ -28,7 +35,7 @@ for c in "$@"; do
     END { if (done) { sub(/^\*/, "", buf); sub(/\*[[:space:]]*$/, "", buf); gsub(/[[:space:]]+/, " ", buf); print buf } }' "$c")
   [ -n "$line" ] || line=$title
   checks=""
-  if [ -f "$mk" ]; then
+  if [ -n "$mk" ] && [ -f "$mk" ]; then
     checks=$(grep -o 'checks/[A-Za-z0-9_.-]*\.tsv' "$mk" | sed 's|^checks/||; s|\.tsv$||' | awk '!seen[$0]++' | tr '\n' ' ' | sed 's/ *$//')
   fi
   printf '%s\t%s\t%s\t%s\n' "$slug" "$title" "$line" "$checks"

@@ -29,17 +29,22 @@ prev_title=$(printf '%s\n' "$nav" | sed -n 1p | cut -f2)
 next=$(printf '%s\n' "$nav" | sed -n 2p | cut -f1)
 next_title=$(printf '%s\n' "$nav" | sed -n 2p | cut -f2)
 
-checks=""
+# A chapter's check tables: every page of the chapter (its parts, when it
+# has several) reads them; the page the manifest lists them on shows them.
+checks="" show=no cpage=""
 if [ "$kind" = chapter ]; then
-  for t in $(awk -F '\t' -v s="$slug" '$1 == s { print $4 }' "$manifest"); do
+  n=${slug%%[!0-9]*}
+  for t in $(awk -F '\t' -v n="$n" 'index($1, n) == 1 && substr($1, length(n) + 1, 1) !~ /[0-9]/ { print $4 }' "$manifest"); do
     checks="$checks $checkdir/$t.tsv"
   done
+  [ -n "$(awk -F '\t' -v s="$slug" '$1 == s { print $4 }' "$manifest")" ] && show=yes
+  cpage=$(awk -F '\t' -v n="$n" 'index($1, n) == 1 && substr($1, length(n) + 1, 1) !~ /[0-9]/ && $4 != "" { print $1; exit }' "$manifest")
 fi
 
 set -- --from markdown --to html5 --mathml --standalone \
   --template "$here/page.html" --lua-filter "$here/book.lua" \
   -M book-kind="$kind" -M book-source="$src" -M book-out="$book" -M book-fig="$fig" \
-  -M book-checks="$checks" -M book-quality="$quality"
+  -M book-checks="$checks" -M book-checks-here="$show" -M book-checks-page="$cpage" -M book-quality="$quality"
 [ -z "$prev" ] || set -- "$@" -M book-prev="$prev.html" -M book-prev-title="$prev_title"
 [ -z "$next" ] || set -- "$@" -M book-next="$next.html" -M book-next-title="$next_title"
 mkdir -p "$book"

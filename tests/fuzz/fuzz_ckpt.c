@@ -1,7 +1,7 @@
 /* fuzz_ckpt.c -- libFuzzer harness: the checkpoint reader of `ed --resume`
  * -- wb_ckpt_verify (the envelope: header, build identity, length, crc32),
  * then the run options and ed_sim_load (the state), as ed_resume_read of
- * ed_resume.c does (Section 6.13).  Input: a mode byte, then a file.  Mode
+ * ed_resume.c does (Section @sec:ed-program).  Input: a mode byte, then a file.  Mode
  * even: the file as it is (the envelope is fuzzed).  Mode odd: the file is
  * the payload, wrapped in a correct envelope for this build (a crafted or
  * buggy checkpoint with a good crc: ed_sim_load's own checks are fuzzed).

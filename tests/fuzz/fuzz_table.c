@@ -1,6 +1,6 @@
 /* fuzz_table.c -- libFuzzer harness: the numeric-table reader behind
  * repro's structure factors (wb_table_read, src/wb_table.c: the ed --modes
- * files of Section 6.18 that users pass between machines).  Input: one
+ * files of Section @sec:ed-modes that users pass between machines).  Input: one
  * file, written to a temporary file and read.  An accepted table has at
  * least one row, 1 to 64 columns and at most 1e6 rows, every value can be
  * read, and its first row has as many fields as tabs plus one (no empty

@@ -1,6 +1,6 @@
 #!/bin/sh
 # tools/ed/parallel.sh -- run independent realizations of ed with GNU parallel
-# and merge them (chapter 6, Section 6.14).  Support code: explains no physics.
+# and merge them (chapter 6, Section @sec:ed-realizations).  Support code: explains no physics.
 # Tested locally by tests/test-ed-parallel.sh (make check).
 set -eu
 usage() {

@@ -1,6 +1,6 @@
 #!/bin/bash
 # tools/ed/slurm-array.sh -- one realization of ed per Slurm array task
-# (chapter 6, Section 6.14).  Support code: explains no physics.
+# (chapter 6, Section @sec:ed-realizations).  Support code: explains no physics.
 # Submit from the project root:
 #
 #   OUT=data/paper/ed/a0.85_L2x1 sbatch --array=1-10 tools/ed/slurm-array.sh \
