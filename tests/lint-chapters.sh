@@ -21,7 +21,7 @@
 #   - its sections are numbered NN.1, NN.2 ... in order through its parts;
 #   - every cross-reference (@sec: and a label) names a section heading
 #     ("## NN.M Title {#sec:ed-box}") of some chapter; so does every one
-#     in the instructor notes, the .mk files, src/, tests/ and tools/.
+#     in the README, the instructor notes, the .mk files, src/, tests/ and tools/.
 # Support code: explains no physics.
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
@@ -105,6 +105,6 @@ for arg in "$@"; do
 done
 if [ -d chapters ] && [ -d instructor ]; then
   # (not test-lint.sh: its fixtures cite made-up labels on purpose)
-  bad=$(unknown_sections instructor/* chapters/*.mk mk/*.mk src/*.[ch] src/*.sh $(ls tests/*.sh | grep -v test-lint) tests/*/*.c tools/*/*)
+  bad=$(unknown_sections README.md instructor/* chapters/*.mk mk/*.mk src/*.[ch] src/*.sh $(ls tests/*.sh | grep -v test-lint) tests/*/*.c tools/*/*)
   if [ -z "$bad" ]; then ok "lint: every @sec: outside the chapters names a section"; else nok "lint: unknown section labels outside the chapters: $bad"; fi
 fi

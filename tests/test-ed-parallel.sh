@@ -1,6 +1,6 @@
 #!/bin/sh
 # test-ed-parallel.sh -- TAP lines: tools/ed/parallel.sh (chapter 6, Section
-# 6.14) run for real on this machine, with and without an sshloginfile (":"
+# @sec:ed-realizations) run for real on this machine, with and without an sshloginfile (":"
 # is this machine to GNU parallel, so the file is read but no ssh is made).
 # Its per-seed summaries must equal those of the same seeds run one after the
 # other, and its merged.tsv must equal `ed merge` of those serial files, value

@@ -1,6 +1,6 @@
 #!/bin/sh
 # test-ed-progress.sh -- TAP lines: ed's progress lines (chapter 6, Section
-# 6.13) appear on stderr when it is a terminal -- with the phase, the
+# @sec:ed-program) appear on stderr when it is a terminal -- with the phase, the
 # percentage, the rate and the time left -- and never with --quiet or when
 # stderr is a file.  The terminal is a pseudo-terminal made by script(1).
 # Binaries: $WB_BIN (make check sets it), else build/bin.  About a second.
