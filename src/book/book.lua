@@ -17,7 +17,7 @@
 --   * A cross-reference to a section, @sec:label (a pandoc citation; the
 --     heading carries {#sec:label}), shows the section's number and links to
 --     it, on whatever page of the book the section is: the labels are read
---     from the headings of every chapters/*.md.
+--     from the headings of every chapter (the .md files beside the source).
 --   * The number of math elements is written into the metadata (book-math)
 --     so the browser check knows how many <math> elements to expect.
 -- Metadata read (strings): book-kind (chapter|index|report), book-source
@@ -654,11 +654,13 @@ end
 
 ------------------------------------------------------------------ sections
 -- "## 6.9 Title {#sec:ed-pressure}" in chapters/SLUG.md: sec:ed-pressure is
--- section 6.9 on the page SLUG.html.
-local function section_labels()
+-- section 6.9 on the page SLUG.html.  The chapters are the .md files beside
+-- the page's source.
+local function section_labels(source)
   if SECTIONS then return SECTIONS end
   SECTIONS = {}
-  local p = io.popen("ls chapters/*.md 2>/dev/null")
+  local dir = pandoc.path.directory(source)
+  local p = io.popen("ls '" .. dir:gsub("'", "'\\''") .. "'/*.md 2>/dev/null")
   for path in p:lines() do
     local slug = path:match("([^/]+)%.md$")
     local fence = false
@@ -677,7 +679,7 @@ end
 -- @sec:label becomes the section's number, linked; an unknown label is
 -- left as written and counted (the chapter lint names it).
 local function section_pass(doc, source)
-  local secs = section_labels()
+  local secs = section_labels(source)
   local here = source:match("([^/]+)%.md$")
   local unknown = 0
   doc.blocks = doc.blocks:walk({

@@ -81,7 +81,41 @@ $$x_1+x_2+x_3+x_4+x_5+x_6+x_7+x_8+x_9+x_{10}+x_{11}+x_{12}+x_{13}+x_{14}+x_{15}+
 ```
 EOF
 
-"$here/manifest.sh" "$t/chapters/01-good.md" "$t/chapters/02-bad.md" > "$t/book/manifest.tsv"
+# A chapter in two parts: a chunk of part b used in part a, a section of part
+# b cited from part a, one .mk whose check table the last part shows.
+cat > "$t/chapters/03a-one.md" <<'EOF'
+# Fixture 3, part 1 — a chapter in parts
+
+*Part one of two.*
+
+## 3.1 One {#sec:fx-one}
+
+As Section @sec:fx-two shows, and [its second part](#sec:fx-two) too; `eq:km`.
+
+```c
+<<parts.c>>=
+<<defined in part two>>
+@
+```
+EOF
+cat > "$t/chapters/03b-two.md" <<'EOF'
+# Fixture 3, part 2 — a chapter in parts
+
+*Part two of two.*
+
+## 3.2 Two {#sec:fx-two}
+
+Back to Section @sec:fx-one.
+
+```c
+<<defined in part two>>=
+int parts;
+@
+```
+EOF
+printf 'CHECKS += $(DATA)/checks/fixture.tsv\n' > "$t/chapters/03-parts.mk"
+
+"$here/manifest.sh" "$t/chapters/01-good.md" "$t/chapters/02-bad.md" "$t/chapters/03a-one.md" "$t/chapters/03b-two.md" > "$t/book/manifest.tsv"
 line=$(awk -F '\t' '$1 == "01-good" { print $3 }' "$t/book/manifest.tsv")
 checks=$(awk -F '\t' '$1 == "01-good" { print $4 }' "$t/book/manifest.tsv")
 expect "manifest: the line is the first italic paragraph" \
@@ -90,7 +124,10 @@ expect "manifest: the check tables come from the chapter's .mk" test "$checks" =
 expect "manifest: a chapter without italic paragraph or .mk gets its title" \
   test "$(awk -F '\t' '$1 == "02-bad" { print $3 "|" $4 }' "$t/book/manifest.tsv")" = "One of each defect.|"
 
-for c in 01-good 02-bad; do
+expect "manifest: a chapter in parts lists its check table on its last part only" \
+  test "$(awk -F '\t' '$1 ~ /^03/ { printf "%s=%s;", $1, $4 }' "$t/book/manifest.tsv")" = "03a-one=;03b-two=fixture;"
+
+for c in 01-good 02-bad 03a-one 03b-two; do
   "$here/page.sh" chapter "$t/chapters/$c.md" "$t/book/$c.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick \
     2> "$t/$c.pandoc.log" || bad "page.sh $c failed (see $t/$c.pandoc.log)"
 done
@@ -114,9 +151,19 @@ expect "the equation box lists eq:km with its 2 check rows" grep -q 'eq:km</code
 expect "the equation box lists a label cited only in code" grep -q '<code>eq:lam4</code>' "$g"
 expect "the check rows appear as a table" grep -q '<tr class="status-ERRATUM" id="check-fix.two">' "$g"
 
-out=$("$here/check-book.sh" "$t/book" "$t/book/index.html" "$g" "$t/book/02-bad.html" "$t/book/paper.html")
+p1=$t/book/03a-one.html p2=$t/book/03b-two.html
+expect "parts: a chunk of the other part links to its page" grep -q 'class="chunk-ref" href="03b-two.html#chunk-2"' "$p1"
+expect "parts: the chunks are numbered through the chapter" grep -q 'id="chunk-2"' "$p2"
+expect "parts: @sec: shows the number and links to the other page" \
+  sh -c 'tr "\n" " " < "$1" | grep -q "<a href=\"03b-two.html#sec:fx-two\" class=\"section-ref\">3.2</a>"' - "$p1"
+expect "parts: a [text](#sec:...) link goes to the other page" grep -q 'href="03b-two.html#sec:fx-two">its second part' "$p1"
+expect "parts: the equation box of part 1 links to the rows on part 2" grep -q 'href="03b-two.html#check-fix.one">2 checks' "$p1"
+expect "parts: only the last part shows the check table" sh -c '! grep -q "id=\"equation-checks\"" "$1" && grep -q "id=\"equation-checks\"" "$2"' - "$p1" "$p2"
+
+out=$("$here/check-book.sh" "$t/book" "$t/book/index.html" "$g" "$t/book/02-bad.html" "$p1" "$p2" "$t/book/paper.html")
 printf '%s\n' "$out" > "$t/check-book.tap"
 good=$(printf '%s\n' "$out" | grep ' 01-good.html: ' || true)
+expect "a chapter in parts passes every browser check" sh -c '! printf "%s\n" "$1" | grep -q "^not ok - book 03" && printf "%s\n" "$1" | grep -q "^ok - book 03b-two.html"' - "$out"
 expect "the good chapter passes every browser check" sh -c '! printf "%s\n" "$1" | grep -q "^not ok" && printf "%s\n" "$1" | grep -q "^ok"' - "$good"
 expect "the good chapter: its two images (quick and paper tier) load" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book 01-good.html: 2 images load"' - "$good"
 expect "the good chapter: title math counts (MathML in title and nav)" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book 01-good.html: [0-9]* MathML elements render"' - "$good"
