@@ -655,12 +655,13 @@ end
 ------------------------------------------------------------------ sections
 -- "## 6.9 Title {#sec:ed-pressure}" in chapters/SLUG.md: sec:ed-pressure is
 -- section 6.9 on the page SLUG.html.  The chapters are the .md files beside
--- the page's source.
+-- the page's source, and chapters/*.md (for the index and the report, whose
+-- sources are generated elsewhere).
 local function section_labels(source)
   if SECTIONS then return SECTIONS end
   SECTIONS = {}
   local dir = pandoc.path.directory(source)
-  local p = io.popen("ls '" .. dir:gsub("'", "'\\''") .. "'/*.md 2>/dev/null")
+  local p = io.popen("ls '" .. dir:gsub("'", "'\\''") .. "'/*.md chapters/*.md 2>/dev/null")
   for path in p:lines() do
     local slug = path:match("([^/]+)%.md$")
     local fence = false
