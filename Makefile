@@ -203,9 +203,13 @@ $(STAMPS)/stamped.mk: Makefile $(wildcard mk/*.mk chapters/*.mk) $(STAMPS)/overr
 	@$(MAKE) --no-print-directory -n -B --trace WB_RECORD=1 $(WB_DATA_GOALS) $(WB_RECORD_WITH) | src/cmd-stamps.sh $(DATA) $(STAMPS) > $@.tmp
 	@mv $@.tmp $@
 -include $(STAMPS)/stamped.mk
-$(foreach t,$(filter-out $(WB_UNSTAMPED),$(WB_STAMPED)),\
+WB_STAMPED_HERE := $(filter-out $(WB_UNSTAMPED),$(WB_STAMPED))
+$(foreach t,$(WB_STAMPED_HERE),\
   $(eval $(t): private .EXTRA_PREREQS += $(STAMPS)/$(patsubst $(DATA)/%,%,$(t)).cmd))
-$(STAMPS)/%.cmd: $(STAMPS)/stamped.mk ;
+# Each stamp is a target of its own, not matched by a pattern: make 4.3 enters
+# a file it first meets in an .EXTRA_PREREQS into its file table while it walks
+# that table (snap_deps), and crashes (exit 139) when the table grows then.
+$(patsubst $(DATA)/%,$(STAMPS)/%.cmd,$(WB_STAMPED_HERE)): $(STAMPS)/stamped.mk ;
 endif
 
 # (the data too: a deleted data file reruns its program, not just gnuplot)
