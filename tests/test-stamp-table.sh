@@ -38,9 +38,9 @@ nostamp=$(for f in $runs; do
   grep -q "^$f:.* build/cmd/paper/${f#data/paper/}\.cmd\( \|$\)" "$tmp/out" || echo "$f"; done | head -3 | paste -sd' ')
 [ -n "$runs" ] && [ -z "$nostamp" ]
 check $? "each of the $(echo "$runs" | wc -w) ed runs depends on its command stamp${nostamp:+ (not: $nostamp)}"
-# "# files hash-table stats:" then "# Load=FILL/SIZE=..."
-fill=$(sed -n '/^# files hash-table stats:/{n;s/^# Load=\([0-9]*\)\/.*/\1/p;}' "$tmp/out")
-size=$(sed -n '/^# files hash-table stats:/{n;s/^# Load=[0-9]*\/\([0-9]*\)=.*/\1/p;}' "$tmp/out")
+# "# files hash-table stats:" then "# Load=FILL/SIZE=..." (the last, if make restarted)
+fill=$(sed -n '/^# files hash-table stats:/{n;s/^# Load=\([0-9]*\)\/.*/\1/p;}' "$tmp/out" | tail -1)
+size=$(sed -n '/^# files hash-table stats:/{n;s/^# Load=[0-9]*\/\([0-9]*\)=.*/\1/p;}' "$tmp/out" | tail -1)
 stamps=$(grep -c '^WB_STAMPED += ' "$r/build/cmd/paper/stamped.mk")
 if [ -z "$fill" ] || [ -z "$size" ] || [ "$stamps" -lt 2 ]; then
   nok "make's data base names the size of its file table (fill '$fill', size '$size') and the stamps are recorded ($stamps)"
