@@ -110,7 +110,52 @@ $(foreach l,$(sort $(REP_3D_L3_$(QUALITY)) $(REP_3D_L)),\
     --d 3 --alpha $(REP_ALPHA) --density $(REP_DENSITY) --L1 $(REP_3D_L) --L2 $(REP_3D_L) --L3 $(l) \
     --collisions-per-particle $(shell awk "BEGIN { printf \"%d\", $(REP_C3) / $(l) + 0.5 }") --transient $(REP_T3))))
 
-REP_ALL_SUMMARIES := $(REP_SUMMARIES_fig1) $(REP_SUMMARIES_fig2) $(REP_SUMMARIES_alpha2) $(REP_SUMMARIES_modes) $(REP_SUMMARIES_box3d)
+# The validity map (Section @sec:rep-validity): at each alpha the rectangles
+# L1 x 1 whose lowest wave number 2 pi / L1 is 1.3, 2 and 3 times k_m(alpha)
+# (eq:km; L1 to three digits, row rep.valid.ratio checks the multiples), and the
+# square control, with the structure factors.
+REP_VALID_ALPHAS := 0.7 0.8 0.85 0.9 0.95
+REP_VALID_L1_0.7 := 3.99 2.59 1.73
+REP_VALID_L1_0.8 := 4.71 3.06 2.04
+REP_VALID_L1_0.85 := 5.33 3.47 2.31
+REP_VALID_L1_0.9 := 6.4 4.16 2.77
+REP_VALID_L1_0.95 := 8.84 5.75 3.83
+REP_VALID_MULTIPLES := 1.3 2 3
+REP_CV_quick := 4000
+REP_CV_paper := 200000
+REP_CV := $(REP_CV_$(QUALITY))
+REP_SEEDSV_quick := 1
+REP_SEEDSV_paper := 1 2 3 4
+# The density series (Section @sec:rep-density): the same boxes in mean free
+# paths at alpha = 0.85 and half and a quarter of Fig. 1's density (N doubles
+# each time); the collisions per particle grow with N so that N f^(c) keeps
+# its relative error (cost ~ N^2).  Fig. 1's own runs are the first density.
+REP_DENS_N := 0.0125 0.00625
+REP_DENS_L1 := 1 3 4 6
+REP_CD_0.0125_quick := 3000
+REP_CD_0.00625_quick := 4000
+REP_CD_0.0125_paper := 100000
+REP_CD_0.00625_paper := 200000
+REP_SEEDSD_quick := 1
+REP_SEEDSD_paper := 1 2 3 4
+# The cutoff study (Section @sec:rep-measured): three boxes of Fig. 1 again with
+# |n_i| <= 16, so that the isotropic sums reach twice the k of Fig. 1's runs.
+REP_KC_L1 := 2 4 6
+REP_KC_NMAX := 16
+REP_2DN = --d 2 --alpha $(1) --density $(5) --L1 $(2) --L2 $(3) --collisions-per-particle $(4) --transient $(REP_T)
+$(foreach a,$(REP_VALID_ALPHAS),$(foreach l,1 $(REP_VALID_L1_$(a)),\
+  $(eval $(call rep_box,valid/a$(a),a$(a)_$(l)x1,$(REP_SEEDSV_$(QUALITY)),$(call REP_2D,$(a),$(l),1,$(REP_CV)),$(REP_MODES_NMAX)))))
+$(foreach l,$(REP_KC_L1),\
+  $(eval $(call rep_box,kc16,a$(REP_ALPHA)_$(l)x1,$(REP_SEEDS1_$(QUALITY)),$(call REP_2D,$(REP_ALPHA),$(l),1,$(REP_C)),$(REP_KC_NMAX))))
+$(foreach n,$(REP_DENS_N),$(foreach l,$(REP_DENS_L1),\
+  $(eval $(call rep_box,dens/n$(n),a$(REP_ALPHA)_$(l)x1,$(REP_SEEDSD_$(QUALITY)),$(call REP_2DN,$(REP_ALPHA),$(l),1,$(REP_CD_$(n)_$(QUALITY)),$(n)),$(REP_MODES_NMAX)))))
+
+REP_PARAMS += valid=[$(foreach a,$(REP_VALID_ALPHAS),$(a):$(REP_VALID_L1_$(a)))] CV=$(REP_CV) seedsV=[$(REP_SEEDSV_$(QUALITY))] \
+  dens=[$(foreach n,$(REP_DENS_N),$(n):$(REP_CD_$(n)_$(QUALITY)))] dens_L1=[$(REP_DENS_L1)] seedsD=[$(REP_SEEDSD_$(QUALITY))] kc16=[$(REP_KC_L1)]/$(REP_KC_NMAX)
+REP_SUMMARIES_valid := $(foreach a,$(REP_VALID_ALPHAS),$(REP_SUMMARIES_valid/a$(a)))
+
+REP_SUMMARIES_dens := $(foreach n,$(REP_DENS_N),$(REP_SUMMARIES_dens/n$(n)))
+REP_ALL_SUMMARIES := $(REP_SUMMARIES_fig1) $(REP_SUMMARIES_fig2) $(REP_SUMMARIES_alpha2) $(REP_SUMMARIES_modes) $(REP_SUMMARIES_box3d) $(REP_SUMMARIES_valid) $(REP_SUMMARIES_kc16) $(REP_SUMMARIES_dens)
 REP_MANIFEST := $(DATA)/ed/MANIFEST
 
 ifeq ($(REP_FROZEN),1)
@@ -132,7 +177,12 @@ endif
 
 # the folders whose runs measured the structure factors (colon-separated for repro)
 REP_MODES_DIRS := $(DATA)/ed/fig1:$(DATA)/ed/alpha2:$(DATA)/ed/modes
-REP_FIGS := repro_fig1 repro_fig2 repro_alpha2 repro_split repro_modes repro_box3d repro_cost
+REP_EMPTY :=
+REP_SPACE := $(REP_EMPTY) $(REP_EMPTY)
+rep_join = $(subst $(REP_SPACE),:,$(strip $(1)))
+REP_VALID_DIRS := $(call rep_join,$(foreach a,$(REP_VALID_ALPHAS),$(DATA)/ed/valid/a$(a)))
+REP_DENS_DIRS := $(call rep_join,$(foreach n,$(REP_DENS_N),$(DATA)/ed/dens/n$(n)))
+REP_FIGS := repro_fig1 repro_fig2 repro_alpha2 repro_split repro_modes repro_box3d repro_cost repro_measured repro_validity repro_density
 FIGURES += $(patsubst %,$(FIG)/%.png,$(REP_FIGS))
 CHECKS += $(DATA)/checks/repro.tsv
 
@@ -154,9 +204,18 @@ $(DATA)/repro_box3d.tsv $(DATA)/gp/repro_box3d.gp &: $(REPRO) $(REP_SUMMARIES_bo
 	$(REPRO) box3d --quality $(QUALITY) --dir $(DATA)/ed/box3d --out $(DATA)/repro_box3d.tsv --gp $(DATA)/gp/repro_box3d.gp --fig $(FIG)/repro_box3d
 $(DATA)/repro_cost.tsv $(DATA)/gp/repro_cost.gp &: $(REPRO) $(REP_SUMMARIES_fig1) $(REP_VERIFIED) | $(DATA)/gp
 	$(REPRO) cost --quality $(QUALITY) --dir $(DATA)/ed/fig1/runs --out $(DATA)/repro_cost.tsv --gp $(DATA)/gp/repro_cost.gp --fig $(FIG)/repro_cost
+$(DATA)/repro_measured.tsv $(DATA)/gp/repro_measured.gp &: $(REPRO) $(REP_SUMMARIES_fig1) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) measured-kc --quality $(QUALITY) --dir $(DATA)/ed/fig1 \
+	  --out $(DATA)/repro_measured.tsv --gp $(DATA)/gp/repro_measured.gp --fig $(FIG)/repro_measured
+$(DATA)/repro_validity.tsv $(DATA)/gp/repro_validity.gp &: $(REPRO) $(REP_SUMMARIES_valid) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) validity --quality $(QUALITY) --dir $(REP_VALID_DIRS) \
+	  --out $(DATA)/repro_validity.tsv --gp $(DATA)/gp/repro_validity.gp --fig $(FIG)/repro_validity
+$(DATA)/repro_density.tsv $(DATA)/gp/repro_density.gp &: $(REPRO) $(REP_SUMMARIES_fig1) $(REP_SUMMARIES_dens) $(REP_VERIFIED) | $(DATA)/gp
+	$(REPRO) density --quality $(QUALITY) --dir $(DATA)/ed/fig1:$(REP_DENS_DIRS) \
+	  --out $(DATA)/repro_density.tsv --gp $(DATA)/gp/repro_density.gp --fig $(FIG)/repro_density
 $(DATA)/checks/repro.tsv: $(REPRO) $(REP_ALL_SUMMARIES) $(REP_VERIFIED) | $(DATA)/checks
 	$(REPRO) checks --quality $(QUALITY) --fig1 $(DATA)/ed/fig1 --fig2 $(DATA)/ed/fig2 --alpha2 $(DATA)/ed/alpha2 \
-	  --modes $(REP_MODES_DIRS) --box3d $(DATA)/ed/box3d --out $@
+	  --modes $(REP_MODES_DIRS) --box3d $(DATA)/ed/box3d --valid $(REP_VALID_DIRS) --kc16 $(DATA)/ed/kc16 --dens $(REP_DENS_DIRS) --out $@
 
 # make paper-data: the only target that runs the paper-quality simulations
 # (chapter 7, Section @sec:rep-cost gives the cost of each part; make -j2 paper-data),
@@ -166,15 +225,21 @@ paper-data:
 	$(MAKE) QUALITY=paper paper-data-runs
 	$(MAKE) QUALITY=paper figures
 ifeq ($(QUALITY),paper)
+# one part of the tier (make -j2 QUALITY=paper paper-data-valid, paper-data-kc16, paper-data-dens); paper-data-runs then writes the manifest
+.PHONY: paper-data-valid paper-data-dens paper-data-kc16
+paper-data-valid: $(REP_SUMMARIES_valid)
+paper-data-kc16: $(REP_SUMMARIES_kc16)
+paper-data-dens: $(REP_SUMMARIES_dens)
 .PHONY: paper-data-runs
 paper-data-runs: $(REP_ALL_SUMMARIES)
 	@{ echo "# params: $(strip $(REP_PARAMS))"; \
-	   echo "# ed revision: $$(sed -n 's/^# revision: //p' $(DATA)/ed/*/runs/*.tsv | sort -u | paste -sd' ')"; \
+	   echo "# ed revision: $$(sed -n 's/^# revision: //p' $(DATA)/ed/*/runs/*.tsv $(DATA)/ed/*/*/runs/*.tsv | sort -u | paste -sd' ')"; \
 	   sha256sum $(REP_ALL_SUMMARIES); } > $(REP_MANIFEST).tmp
 	@mv $(REP_MANIFEST).tmp $(REP_MANIFEST)
 	@echo "paper-data: $(words $(REP_ALL_SUMMARIES)) summaries and $(REP_MANIFEST) written"
 endif
 CHECK_TAP += tests/test-report.sh
+CHECK_TAP += tests/test-repro-measured.sh
 CHECK_TAP += tests/test-tiers.sh
 # Command stamps (Makefile, "parameters"): none for the committed summaries; paper-data-runs defines the runs' rules.
 WB_UNSTAMPED += $(if $(REP_FROZEN),$(DATA)/ed/%)

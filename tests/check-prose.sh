@@ -8,7 +8,9 @@
 # shows, to equal the quoted number.  A number typed by hand therefore cannot
 # drift from the code.  An id written paper:ID is looked up in the committed
 # paper-quality tables, data/paper/checks/, whatever quality is being checked
-# (for numbers from long simulations).  Support code: explains no physics.
+# (for numbers from long simulations); ID@ref quotes the row's reference
+# column instead of its computed one (the error, for a row whose reference
+# is its error).  Support code: explains no physics.
 dir=$1; shift
 for c in "$@"; do
   grep -o '\[[-+0-9.eE]*\]{\.num check="[^"]*"}' "$c" | while IFS= read -r span; do
@@ -18,7 +20,9 @@ for c in "$@"; do
       paper:*) id=${id#paper:}; from=data/paper/checks ;;
       *) from=$dir ;;
     esac
-    val=$(cat "$from"/*.tsv 2>/dev/null | awk -F '\t' -v id="$id" '$1 == id { print $4; exit }')
+    col=4
+    case "$id" in *@ref) id=${id%@ref}; col=5 ;; esac
+    val=$(cat "$from"/*.tsv 2>/dev/null | awk -F '\t' -v id="$id" -v col=$col '$1 == id { print $col; exit }')
     if [ -z "$val" ]; then echo "not ok - prose $c: $num quotes $id, which no check table has"; continue; fi
     # significant digits shown in the prose number
     digits=$(printf '%s' "$num" | sed 's/[eE].*//; s/[-+.]//g; s/^0*//' | awk '{ print length($0) }')
