@@ -12,18 +12,25 @@
 # ![caption](../figures/quick/NAME.png), shown from $(FIG) (the quality being
 # built) and copied into the book with the SVG beside them.
 
-PKGS += chromium
+PKGS += chromium fonts-stix
+
+# The math font: STIX Math (Debian's fonts-stix, SIL Open Font License), an
+# OpenType font with a MATH table, which Chromium's MathML layout reads for
+# accents, scripts, fractions and radicals.  It is copied into the book, so
+# the book stays offline and looks the same on a machine without it.
+BOOK_MATH_FONT ?= /usr/share/fonts/opentype/stix-word/STIXMath-Regular.otf
 
 BOOK := $(B)/book
 BOOK_TOOLS := $(wildcard src/book/*)
 BOOK_CHAPTER_PAGES := $(patsubst chapters/%.md,$(BOOK)/%.html,$(CHAPTERS))
 BOOK_PAGES := $(BOOK)/index.html $(BOOK_CHAPTER_PAGES) $(BOOK)/paper.html
-BOOK_ASSETS := $(BOOK)/book.css $(BOOK)/book-check.js
+BOOK_ASSETS := $(BOOK)/book.css $(BOOK)/book-check.js $(BOOK)/fonts/book-math.otf
 # check-book.sh takes the book folder from WB_BOOK (a CHECK_TAP entry is one
 # word: the Makefile's foreach splits entries at spaces) and the pages from
 # its manifest.
 export WB_BOOK := $(BOOK)
 export WB_FIG := $(FIG)
+export WB_MATH_FONT := $(BOOK_MATH_FONT)
 BOOK_CHECK := src/book/check-book.sh
 
 .PHONY: book check-book
@@ -57,9 +64,15 @@ $(BOOK)/index.html: $(BOOK)/src/index.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | de
 $(BOOK)/paper.html: $(BOOK)/src/paper.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
 	src/book/page.sh report $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
 
-$(BOOK_ASSETS): $(BOOK)/%: src/book/%
+$(filter-out $(BOOK)/fonts/%,$(BOOK_ASSETS)): $(BOOK)/%: src/book/%
 	@mkdir -p $(@D)
 	cp $< $@
+
+$(BOOK_MATH_FONT): | deps
+	@test -f $@ || { echo "book: no math font $@ (make deps installs fonts-stix)" >&2; exit 1; }
+$(BOOK)/fonts/book-math.otf: $(BOOK_MATH_FONT) | deps
+	@mkdir -p $(@D)
+	cp $< $@.tmp && mv $@.tmp $@
 
 # The browser check: make check builds the book first, then runs it with
 # the other TAP commands.

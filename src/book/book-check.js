@@ -84,7 +84,49 @@
       }
       if (!skip) fail('math', 'stray $ in text: ' + node.nodeValue.slice(0, 80));
     }
+    // raw TeX: a control word (\frac, \tilde) left in the prose
+    walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT, null);
+    while ((node = walker.nextNode())) {
+      var tex = /\\[A-Za-z]{2,}/.exec(node.nodeValue);
+      if (!tex) continue;
+      var q = node.parentNode, inside = false;
+      for (; q && q !== document.body; q = q.parentNode) {
+        if (/^(PRE|CODE|SCRIPT|STYLE|MATH)$/i.test(q.nodeName) || q.id === 'book-check') { inside = true; break; }
+      }
+      if (!inside) fail('math', 'raw TeX ' + tex[0] + ' in text: ' + node.nodeValue.slice(0, 80));
+    }
+    // accents: a combining character as an accent is set beside its base,
+    // not over it (page.sh rewrites them into spacing forms)
+    var accents = document.querySelectorAll('mo[accent="true"], mover > mo, munder > mo');
+    for (i = 0; i < accents.length; i++) {
+      if (/^[\u0300-\u036f\u20d0-\u20ff]$/.test(accents[i].textContent)) {
+        fail('math', 'combining accent U+' + accents[i].textContent.charCodeAt(0).toString(16) + ' in ' + accents[i].parentNode.textContent);
+      }
+    }
+    // the math font (book.css): an OpenType MATH font, loaded from the book
+    if (maths.length > 0) {
+      var mathFont = null;
+      document.fonts.forEach(function (f) { if (f.family.replace(/["']/g, '') === 'Book Math') mathFont = f; });
+      if (!mathFont) fail('math', 'book.css declares no "Book Math" font');
+      else if (mathFont.status !== 'loaded') fail('math', 'the math font (fonts/book-math.otf) is ' + mathFont.status);
+      else if (getComputedStyle(maths[0]).fontFamily.replace(/["']/g, '').indexOf('Book Math') !== 0) fail('math', 'math is not set in Book Math');
+    }
     out.push('count math ' + maths.length + ' ' + meta('book-math'));
+
+    // a page longer than the window opens with a table of contents that
+    // links every section (h2 with an id) of the page
+    var tall = document.documentElement.scrollHeight > window.innerHeight;
+    var toc = document.getElementById('TOC');
+    var secs = document.querySelectorAll('main h2[id]'), listed = 0;
+    if (tall && !toc) fail('toc', 'a page of ' + document.documentElement.scrollHeight + ' px has no table of contents');
+    if (toc) {
+      for (i = 0; i < secs.length; i++) {
+        if (toc.contains(secs[i])) continue;
+        if (toc.querySelector('a[href="#' + CSS.escape(secs[i].id) + '"]')) listed++;
+        else fail('toc', 'section ' + secs[i].id + ' (' + secs[i].textContent.slice(0, 60) + ') is not in the table of contents');
+      }
+    }
+    out.push('count toc ' + listed + ' ' + secs.length + ' ' + (tall ? 'tall' : 'short') + ' ' + (toc ? 'toc' : 'none'));
 
     // overflow: no display equation, table or code block wider than its box
     // (hidden behind a scroll bar) or running off the page, at the window

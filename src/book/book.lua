@@ -761,6 +761,11 @@ function Pandoc(doc)
   local nmath = 0
   local function count(m) nmath = nmath + 1 end
   doc.blocks:walk({ Math = count })
+  -- the table of contents (page.sh: pandoc --toc, level 1 and 2) repeats
+  -- the headings' math
+  for _, b in ipairs(doc.blocks) do
+    if b.t == "Header" and b.level <= 2 then pandoc.Para(b.content):walk({ Math = count }) end
+  end
   if title_inlines then pandoc.Para(title_inlines):walk({ Math = count }) end
   -- navigation titles are Markdown (a chapter title may hold math); each
   -- is shown twice, above and below the page

@@ -16,6 +16,11 @@
 #   - a display equation, table or code block wider than its box (behind a
 #     scroll bar) or running off the page, both runs at a 1200x1600 window;
 #   - a resource (image, script, style sheet) loaded from off the site;
+#   - raw TeX (a control word such as \frac) left in the prose, an accent
+#     set as a combining character, or math not set in the book's math font
+#     (fonts/book-math.otf, an OpenType MATH font) because it did not load;
+#   - a page longer than the window without a table of contents, or a
+#     section (h2 with an id) the table of contents does not link;
 #   - a page the self-check did not run on, a missing screenshot, a page not
 #     reachable from index.html by links.
 # BOOKDIR defaults to $WB_BOOK (set by mk/book.mk), else build/book; the
@@ -104,7 +109,7 @@ for p in "$@"; do
   report() { # report KIND "ok description"
     bad=$(fails "$1")
     if [ -z "$bad" ]; then echo "ok - book $name.html: $2"
-    else printf '%s\n' "$bad" | while IFS= read -r b; do echo "not ok - book $name.html: $1: $b"; done; fi
+    else printf '%s\n' "$bad" | while IFS= read -r b; do printf 'not ok - book %s: %s: %s\n' "$name.html" "$1" "$b"; done; fi
   }
 
   n=$(count images 3); tot_img=$((tot_img + n))
@@ -151,6 +156,8 @@ for p in "$@"; do
     echo "not ok - book $name.html: $m <math> elements in the browser, $me math elements in the source"
   fi
 
+  nt=$(count toc 3); ns=$(count toc 4)
+  report toc "table of contents: $nt of $ns sections linked (page $(count toc 5), $(count toc 6))"
   report overflow "$(count wide 3) display equations, tables and code blocks fit the 1200-px window"
 
   s=$screens/$name.png

@@ -41,7 +41,8 @@ if [ "$kind" = chapter ]; then
   cpage=$(awk -F '\t' -v n="$n" 'index($1, n) == 1 && substr($1, length(n) + 1, 1) !~ /[0-9]/ && $4 != "" { print $1; exit }' "$manifest")
 fi
 
-set -- --from markdown --to html5 --mathml --standalone \
+# Every page opens with a table of contents of its sections (level 2).
+set -- --from markdown --to html5 --mathml --standalone --toc --toc-depth=2 \
   --template "$here/page.html" --lua-filter "$here/book.lua" \
   -M book-kind="$kind" -M book-source="$src" -M book-out="$book" -M book-fig="$fig" \
   -M book-checks="$checks" -M book-checks-here="$show" -M book-checks-page="$cpage" -M book-quality="$quality"
@@ -49,4 +50,14 @@ set -- --from markdown --to html5 --mathml --standalone \
 [ -z "$next" ] || set -- "$@" -M book-next="$next.html" -M book-next-title="$next_title"
 mkdir -p "$book"
 pandoc "$@" "$src" -o "$out.tmp"
+# Accents: texmath writes \tilde, \hat, \dot, \ddot and \vec as combining
+# characters (U+0303, U+0302, U+0307, U+0308, U+20D7), which Chromium sets
+# beside the base instead of over it.  MathML Core's spacing forms (U+02DC,
+# U+02C6, U+02D9, U+00A8, U+2192), not stretched (TeX's \tilde has one size),
+# sit centred over the base at the font's accent attachment.
+LC_ALL=C sed -i -e 's|<mo accent="true">\xcc\x83</mo>|<mo accent="true" stretchy="false">\xcb\x9c</mo>|g' \
+  -e 's|<mo accent="true">\xcc\x82</mo>|<mo accent="true" stretchy="false">\xcb\x86</mo>|g' \
+  -e 's|<mo accent="true">\xcc\x87</mo>|<mo accent="true" stretchy="false">\xcb\x99</mo>|g' \
+  -e 's|<mo accent="true">\xcc\x88</mo>|<mo accent="true" stretchy="false">\xc2\xa8</mo>|g' \
+  -e 's|<mo accent="true">\xe2\x83\x97</mo>|<mo accent="true" stretchy="false">\xe2\x86\x92</mo>|g' "$out.tmp"
 mv "$out.tmp" "$out"

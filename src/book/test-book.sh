@@ -5,13 +5,32 @@
 # check-book.sh in headless Chromium, and a bad one with one defect of each
 # kind the browser check must catch (a missing image, a dangling anchor, a
 # link to a missing page, an unresolved chunk reference, math pandoc cannot
-# convert, a display equation wider than the page).  Also checks the
+# convert, a display equation wider than the page, raw TeX in the prose, a
+# section missing from the table of contents), and a one-page book whose page
+# is longer than the window without a table of contents and without its math
+# font.  Also checks the math font's MATH table, the accents, the
 # manifest (the one-line summary from the first italic paragraph, the check
 # tables from the chapter's .mk), the chunk
 # cross-references of a repeated chunk name, and the figure copy with its
 # SVG link.  FIGDIR (default figures/quick, from WB_FIG) must hold
 # hcs_cooling.png and .svg.  Support code for the woven book.
 set -eu
+# The math font: an OpenType font (version 1.0 or OTTO) whose table
+# directory (numTables at byte 4, 16-byte records from byte 12, the tag
+# first) lists MATH, the table MathML layout reads.
+math_table() {
+  magic=$(od -An -tx1 -N4 "$1" | tr -d ' ')
+  case $magic in 00010000|4f54544f) ;; *) return 1 ;; esac
+  ntab=$(od -An -tu1 -j4 -N2 "$1" | awk '{ print $1 * 256 + $2 }')
+  i=0
+  while [ "$i" -lt "$ntab" ]; do
+    [ "$(dd if="$1" bs=1 skip=$((12 + 16 * i)) count=4 2> /dev/null)" = MATH ] && return 0
+    i=$((i + 1))
+  done
+  return 1
+}
+# test-book.sh --math-table FONT: exit 0 when FONT has a MATH table.
+if [ "${1:-}" = --math-table ]; then math_table "$2"; exit; fi
 here=$(cd "$(dirname "$0")" && pwd)
 fig=${1:-${WB_FIG:-figures/quick}}
 book=${WB_BOOK:-build/book}
@@ -34,6 +53,14 @@ Not this paragraph.
 over two lines.*
 
 The rate $\zeta_0$ of Eq. `eq:km` and $$a_2 = \frac{1}{2}.$$
+
+## 1.1 An accent {#sec:fx-accent}
+
+The tilde of $\tilde S_\perp$ and the hat of $\hat k$ sit over their letters.
+
+## 1.2 Scripts {#sec:fx-scripts}
+
+The force $f_1^{(c)}$.
 
 ![A figure of the fixture](../figures/quick/hcs_cooling.png)
 
@@ -71,6 +98,12 @@ cat > "$t/chapters/02-bad.md" <<'EOF'
 
 A [dangling anchor](#nowhere), a [missing page](no-such-page.html), a
 [missing fragment](01-good.html#no-such-id) and math $a \over b$.
+
+## A section
+
+Raw TeX in the prose: \\frac{1}{2}.
+
+<h2 id="raw-section">A section pandoc does not see</h2>
 
 $$x_1+x_2+x_3+x_4+x_5+x_6+x_7+x_8+x_9+x_{10}+x_{11}+x_{12}+x_{13}+x_{14}+x_{15}+x_{16}+x_{17}+x_{18}+x_{19}+x_{20}+x_{21}+x_{22}+x_{23}+x_{24}+x_{25}+x_{26}+x_{27}+x_{28}+x_{29}+x_{30}+x_{31}+x_{32}+x_{33}+x_{34}+x_{35}+x_{36}+x_{37}+x_{38}+x_{39}+x_{40}$$
 
@@ -136,6 +169,8 @@ done
 "$here/../report.sh" quick "$t/checks/fixture.tsv" > "$t/paper.md"
 "$here/page.sh" report "$t/paper.md" "$t/book/paper.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
 cp "$here/book.css" "$here/book-check.js" "$t/book/"
+mkdir -p "$t/book/fonts"
+cp "${WB_MATH_FONT:-/usr/share/fonts/opentype/stix-word/STIXMath-Regular.otf}" "$t/book/fonts/book-math.otf"
 
 g=$t/book/01-good.html
 expect "the figure is copied into the book, under its tier" test -s "$t/book/figures/quick/hcs_cooling.png"
@@ -150,6 +185,15 @@ expect "@<< is a literal <<, not a reference" grep -q '&lt;&lt;not a reference&g
 expect "the equation box lists eq:km with its 2 check rows" grep -q 'eq:km</code></a> <a class="eq-checks" href="#check-fix.one">2 checks' "$g"
 expect "the equation box lists a label cited only in code" grep -q '<code>eq:lam4</code>' "$g"
 expect "the check rows appear as a table" grep -q '<tr class="status-ERRATUM" id="check-fix.two">' "$g"
+
+expect "the book's math font is an OpenType font with a MATH table" math_table "$t/book/fonts/book-math.otf"
+expect "a font without one (DejaVu Sans Mono) fails the same test" \
+  sh -c '! "$0" --math-table /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf' "$0"
+expect "an accent is the spacing tilde U+02DC over its base, not the combining U+0303" \
+  sh -c 'grep -q "<mover><mi>S</mi><mo accent=\"true\" stretchy=\"false\">˜</mo></mover>" "$1" && ! grep -q "accent=\"true\">̃<" "$1"' - "$g"
+expect "the hat: U+02C6 over its base" grep -q '<mo accent="true" stretchy="false">ˆ</mo>' "$g"
+expect "the page opens with a table of contents linking its sections" \
+  sh -c 'grep -q "<nav id=\"TOC\"" "$1" && grep -q "href=\"#sec:fx-accent\"" "$1" && grep -q "href=\"#sec:fx-scripts\"" "$1"' - "$g"
 
 p1=$t/book/03a-one.html p2=$t/book/03b-two.html
 expect "parts: a chunk of the other part links to its page" grep -q 'class="chunk-ref" href="03b-two.html#chunk-2"' "$p1"
@@ -178,4 +222,21 @@ caught "an unresolved chunk reference" "unresolved <<a chunk nobody defines>>"
 caught "math pandoc could not convert" "math: not converted"
 caught "fewer <math> elements than the source has math" "<math> elements in the browser"
 caught "a display equation wider than the page" "overflow: math"
+caught "raw TeX left in the prose" "math: raw TeX \\\\frac"
+caught "a section the table of contents does not link" "toc: section raw-section"
+
+# A second scratch book, of one page: the good chapter made longer than the
+# window, its table of contents taken out, its math font missing.
+d=$t/book-defects
+rm -rf "$d" && mkdir -p "$d"
+cp "$t/book/book.css" "$t/book/book-check.js" "$d/"
+awk '/<nav id="TOC"/ { skip = 1 } !skip { print } skip && /<\/nav>/ { skip = 0 }' "$g" |
+  sed 's|</main>|<div style="height: 2400px"></div></main>|' > "$d/01-good.html"
+out2=$("$here/check-book.sh" "$d" "$d/01-good.html")
+printf '%s\n' "$out2" > "$t/check-book-defects.tap"
+caught2() { # caught2 DESCRIPTION PATTERN
+  if printf '%s\n' "$out2" | grep -q "^not ok - book 01-good.html: .*$2"; then ok "caught: $1"; else bad "not caught: $1"; fi
+}
+caught2 "a page longer than the window without a table of contents" "toc: a page of [0-9]* px has no table of contents"
+caught2 "the math font missing from the book" "math: the math font (fonts/book-math.otf) is error"
 expect "the index is checked and reaches every page" sh -c 'printf "%s\n" "$1" | grep -q "^ok - book: every page is reachable"' - "$out"
