@@ -83,3 +83,10 @@ CHECK_TAP += $(BOOK_CHECK) src/book/test-book.sh
 check-book: book figures
 	@$(BOOK_CHECK)
 	@src/book/test-book.sh
+
+# The product's words (tests/lint-process-words.sh): chapters, instructor
+# notes, README and the report written from this build's check tables speak
+# of the physics and the code, not of how the work was organised.
+export WB_CHECK_TABLES := $(CHECKS)
+export WB_QUALITY := $(QUALITY)
+CHECK_TAP += tests/lint-process-words.sh
