@@ -90,3 +90,12 @@ check-book: book figures
 export WB_CHECK_TABLES := $(CHECKS)
 export WB_QUALITY := $(QUALITY)
 CHECK_TAP += tests/lint-process-words.sh
+
+# How much prose and code each chapter holds on its physics path (Part I)
+# and in Part II (tests/chapter-lines.sh): make check prints the table and
+# writes it to $(B)/chapter-lines.md; `make chapter-lines` prints it alone.
+export WB_LINES := $(B)/chapter-lines.md
+CHECK_TAP += tests/chapter-lines.sh
+.PHONY: chapter-lines
+chapter-lines:
+	@tests/chapter-lines.sh --table $(CHAPTERS)
