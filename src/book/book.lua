@@ -442,7 +442,10 @@ end
 
 local function row_id(r) return "check-" .. r.id:gsub("[^%w_%-%.]", "-") end
 
-local function checks_table(rows)
+-- The table of check rows, as one Plain block of raw HTML around the
+-- "what" cells, which what_inlines(text) sets (their symbols as math).
+local function checks_table(rows, what_inlines)
+  local out = pandoc.List()
   local h = { '<table class="checks">', "<thead><tr><th>status</th><th>check</th><th>paper label</th><th>what</th>"
     .. '<th class="num">computed</th><th class="num">reference</th><th class="num">tolerance</th></tr></thead><tbody>' }
   -- long check ids may break after their dots
@@ -454,13 +457,17 @@ local function checks_table(rows)
       h[#h + 1] = '<tr class="status-' .. html_escape(r.status) .. '" id="' .. row_id(r) .. '">'
         .. '<td class="status">' .. html_escape(r.status) .. "</td>"
         .. "<td><code>" .. breakable(r.id) .. "</code></td><td><code>" .. html_escape(r.label) .. "</code></td>"
-        .. "<td>" .. html_escape(r.what) .. "</td><td class=\"num\">" .. html_escape(fmt_num(r.computed))
+        .. "<td>"
+      out:insert(pandoc.RawInline("html", table.concat(h, "\n")))
+      out:extend(what_inlines(r.what))
+      h = { "</td><td class=\"num\">" .. html_escape(fmt_num(r.computed))
         .. "</td><td class=\"num\">" .. html_escape(fmt_num(r.reference)) .. "</td><td class=\"num\">"
-        .. html_escape(r.tol) .. "</td></tr>"
+        .. html_escape(r.tol) .. "</td></tr>" }
     end
   end
   h[#h + 1] = "</tbody></table>"
-  return table.concat(h, "\n")
+  out:insert(pandoc.RawInline("html", table.concat(h, "\n")))
+  return pandoc.Plain(out)
 end
 
 local function status_counts(rows)
@@ -594,6 +601,190 @@ local function math_pass(doc)
     end,
   })
   return n
+end
+
+------------------------------------------------------------------ notation
+-- The check rows (and so the report page, written by src/report.sh from
+-- them) and some figure captions write their symbols in ASCII: "f1^(c)",
+-- "chi^2/dof", "alpha = 0.85", "k_m", "M^{-1}Q", "L1 x 1".  notation_pass
+-- sets each such word as mathematics, the way the chapters' prose writes it:
+-- a word is translated only when all of it is a symbol this grammar knows
+-- (a Greek name or one letter, digits or _x as subscript, ^x as superscript,
+-- * as a star), so a row id (rep.fig1.chi2), a label (eq:f1c), a file name
+-- or an English word is left as written.
+local GREEK = { alpha = "\\alpha", beta = "\\beta", gamma = "\\gamma", delta = "\\delta", eps = "\\epsilon",
+  epsilon = "\\epsilon", zeta = "\\zeta", eta = "\\eta", theta = "\\theta", kappa = "\\kappa", lambda = "\\lambda",
+  mu = "\\mu", nu = "\\nu", xi = "\\xi", pi = "\\pi", rho = "\\rho", sigma = "\\sigma", tau = "\\tau", phi = "\\phi",
+  chi = "\\chi", psi = "\\psi", omega = "\\omega", Gamma = "\\Gamma", Delta = "\\Delta", Lambda = "\\Lambda",
+  Sigma = "\\Sigma", Phi = "\\Phi", Omega = "\\Omega", perp = "\\perp" }
+-- the entries of the structure factor, written as two names: rho_phi is ρφ
+local ENTRY = { rho = 1, phi = 1, eps = 1, perp = 1 }
+-- one Latin letter stands for a symbol only where the paper has one
+local LETTER = { V = 1, f = 1, k = 1, K = 1, L = 1, n = 1, N = 1, d = 1, u = 1, v = 1, x = 1, s = 1, S = 1, P = 1, T = 1,
+  D = 1, M = 1, A = 1, Q = 1, c = 1, a = 1, h = 1, g = 1, p = 1, m = 1, e = 1 }
+-- whole words with a fixed meaning
+local WORDS = { ["M^{-1}Q"] = "M^{-1}Q", ["M^-1"] = "M^{-1}", ["A^T"] = "A^{\\mathsf T}", sqrt2 = "\\sqrt2" }
+-- digits after a base are a subscript (f1, k0, L2, zeta0, lambda5) but for
+-- these, where they are a tag of the rows (d2, a1, alpha2: d = 2, alpha = 1)
+local NO_DIGITS = { d = 1, alpha = 1 }
+local A_DIGITS = { ["2"] = 1, ["33"] = 1 } -- a2, a33: the paper's coefficients
+
+-- a base: a Greek name or one letter ("L" is the paper's script L)
+local function nt_base(b)
+  if GREEK[b] then return GREEK[b] end
+  if #b == 1 and LETTER[b] then return (b == "L" or b == "V") and ("\\mathcal " .. b) or b end
+  return nil
+end
+
+-- a subscript or superscript body: digits, a base, (c), {..}, a short tag
+local function nt_script(x)
+  if x:match("^%d+$") then return x end
+  if x:match("^%(%a%)$") then return "{(}" .. x:sub(2, 2) .. "{)}" end
+  local braced = x:match("^{(.*)}$")
+  if braced and braced:match("^[-+%w]+$") then return braced end
+  if x == "*" then return "*" end
+  if GREEK[x] then return GREEK[x] end
+  if x:match("^%a$") then return x end
+  if x:match("^%a%a+$") and x:upper() == x then return "\\mathrm{" .. x .. "}" end -- kappa_CE
+  if x == "end" or x == "min" or x == "max" then return "\\mathrm{" .. x .. "}" end
+  return nil
+end
+
+-- one symbol: base, then digits or _sub, then ^sup, then *; nil if not one
+local function nt_symbol(w)
+  if WORDS[w] then return WORDS[w] end
+  -- rho_phi, eps_eps: an entry of the structure factor
+  local e1, e2 = w:match("^(%a+)_(%a+)$")
+  if e1 and ENTRY[e1] and ENTRY[e2] then return GREEK[e1] .. GREEK[e2] end
+  local base, rest = w:match("^(%a+)(.*)$")
+  if not base then return nil end
+  local b = nt_base(base)
+  if not b then
+    -- a letter and a Greek name run together are not one: k0, f1 handled below
+    return nil
+  end
+  local sub, sup, star = nil, nil, false
+  local digits = rest:match("^(%d+)")
+  if digits then
+    if NO_DIGITS[base] or (base == "a" and not A_DIGITS[digits]) then return nil end
+    sub = digits; rest = rest:sub(#digits + 1)
+  end
+  if not sub and rest:sub(1, 1) == "_" then
+    local x = rest:match("^_(%b{})") or rest:match("^_(%a+%d*)") or rest:match("^_(%d+)")
+    if not x then return nil end
+    rest = rest:sub(#x + 2)
+    local y = nt_script(x)
+    if not y then
+      -- c_eps2: a Greek name and digits
+      local g, d = x:match("^(%a+)(%d+)$")
+      if g and GREEK[g] then y = GREEK[g] .. " " .. d else return nil end
+    end
+    sub = y
+  end
+  if rest:sub(1, 1) == "^" then
+    local x = rest:match("^%^(%b())") or rest:match("^%^(%b{})") or rest:match("^%^(%-?%w+)")
+    if not x then return nil end
+    rest = rest:sub(#x + 2)
+    local y = nt_script(x) or (x:match("^%-?%d+$") and x)
+    if not y then return nil end
+    sup = y
+  end
+  if rest == "*" then star = true; rest = "" end
+  if rest ~= "" then return nil end
+  if star then sup = sup and (sup .. "*") or "*" end
+  local t = b
+  if sub then t = t .. "_{" .. sub .. "}" end
+  if sup then t = t .. "^{" .. sup .. "}" end
+  return t
+end
+
+-- The symbol that starts at position i of s (a word start), as
+-- (tex, its length), or nil: a product 4x1 or 1x1x3, an equation d=2, or a
+-- symbol of nt_symbol.  One letter alone (d, k, a) is a symbol only where a
+-- relation follows it, in the same text (d=2) or as the next word (d = 2).
+local RELWORD = { ["in"] = 1, ["="] = 1, ["<"] = 1, [">"] = 1, ["<="] = 1, [">="] = 1, ["!="] = 1, ["~"] = 1 }
+local function nt_at(s, i, next_word)
+  for key, tex in pairs(WORDS) do
+    if s:sub(i, i + #key - 1) == key and not s:sub(i + #key, i + #key):match("[%w_]") then return tex, #key end
+  end
+  local prod = s:match("^%d+x%d+[x%d]*", i)
+  if prod and not s:sub(i + #prod, i + #prod):match("[%w_]") then return (prod:gsub("x", "\\times ")), #prod end
+  local w = s:match("^%a[%w]*", i)
+  if not w then return nil end
+  local j = i + #w
+  local sub = s:match("^_%b{}", j) or s:match("^_%w+", j)
+  if sub then j = j + #sub end
+  local sup = s:match("^%^%b()", j) or s:match("^%^%b{}", j) or s:match("^%^%-?%w+", j)
+  if sup then j = j + #sup end
+  if s:sub(j, j) == "*" then j = j + 1 end
+  local word = s:sub(i, j - 1)
+  if s:sub(j, j):match("[%w_]") then return nil end
+  if #word == 1 then
+    local rest = s:sub(j)
+    local eq = rest:match("^=([%d.]*%d)")
+    if LETTER[word] and eq then return word .. "=" .. eq, #word + 1 + #eq end
+    if not (rest == "" and next_word and RELWORD[next_word]) and not rest:match("^[<>=]") then return nil end
+  end
+  local tex = nt_symbol(word)
+  if tex then return tex, #word end
+  return nil
+end
+
+-- One text (a Str) as inlines: its symbols as math, the rest as text.  A
+-- text holding a row id, a label or a file name (a dot or colon inside a
+-- word: rep.fig1.chi2, eq:f1c, ed.tsv) is left whole.
+local function nt_text(s, next_word)
+  if s:find("[%w_][.:][%a_]") then return nil end
+  local out, text, i, n, any = pandoc.List(), {}, 1, #s, false
+  while i <= n do
+    local prev = i > 1 and s:sub(i - 1, i - 1) or ""
+    local tex, len = nil, nil
+    if not prev:match("[%w_^{}*'\\]") then tex, len = nt_at(s, i, next_word) end
+    if tex then
+      if #text > 0 then out:insert(pandoc.Str(table.concat(text))); text = {} end
+      out:insert(pandoc.Math("InlineMath", tex))
+      i = i + len; any = true
+    else
+      text[#text + 1] = s:sub(i, i); i = i + 1
+    end
+  end
+  if not any then return nil end
+  if #text > 0 then out:insert(pandoc.Str(table.concat(text))) end
+  return out
+end
+
+local RELATION = { ["<="] = "\\le", [">="] = "\\ge", ["!="] = "\\ne" }
+
+local function notation_inlines(ils)
+  local out = pandoc.List()
+  for i = 1, #ils do
+    local x = ils[i]
+    local done = false
+    if x.t == "Str" then
+      local nxt = ils[i + 1] and ils[i + 1].t == "Space" and ils[i + 2] and ils[i + 2].t == "Str" and ils[i + 2].text or nil
+      if RELATION[x.text] then
+        out:insert(pandoc.Math("InlineMath", RELATION[x.text])); done = true
+      elseif x.text == "-" then -- a minus sign between two words: f1 - f2
+        out:insert(pandoc.Str("\u{2212}")); done = true
+      else
+        local r = nt_text(x.text, nxt)
+        if r then out:extend(r); done = true end
+      end
+    end
+    if not done then out:insert(x) end
+  end
+  return out
+end
+
+-- kind "report": every text of the page; any page: the figure captions.
+local function notation_pass(doc, kind)
+  if kind == "report" then
+    doc.blocks = doc.blocks:walk({ Inlines = notation_inlines })
+  else
+    doc.blocks = doc.blocks:walk({
+      Image = function(img) img.caption = notation_inlines(img.caption); return img end,
+    })
+  end
 end
 
 ------------------------------------------------------------------ printed numbers
@@ -739,6 +930,7 @@ function Pandoc(doc)
   image_pass(doc, source, out, fig, quality, datadir)
 
   number_pass(doc)
+  notation_pass(doc, kind)
   section_pass(doc, source)
   if kind == "chapter" then
     local rows = read_checks(split_ws(meta_string(meta, "book-checks")))
@@ -753,7 +945,14 @@ function Pandoc(doc)
         .. " tier (" .. status_counts(rows) .. "), as "), pandoc.Code("make check"),
         pandoc.Str(" reads them; the full report is "), pandoc.Link({ pandoc.Str("paper.md") }, "paper.html"),
         pandoc.Str(".") }))
-      doc.blocks:insert(pandoc.RawBlock("html", checks_table(rows)))
+      doc.blocks:insert(checks_table(rows, function(text)
+        local ils = pandoc.List()
+        for w in text:gmatch("%S+") do
+          if #ils > 0 then ils:insert(pandoc.Space()) end
+          ils:insert(pandoc.Str(w))
+        end
+        return notation_inlines(ils)
+      end))
     end
   end
 

@@ -26,7 +26,8 @@
 # BOOKDIR defaults to $WB_BOOK (set by mk/book.mk), else build/book; the
 # pages to index.html, the chapters of BOOKDIR/manifest.tsv and paper.html.
 # The DOM dumps and browser logs go to BOOKDIR/../book-check/.  CHROMIUM
-# names the browser (default chromium); BOOK_JOBS the pages run at once (4).
+# names the browser (default chromium); BOOK_JOBS the pages run at once (4);
+# BOOK_TIMEOUT the seconds one browser run may take (180: a loaded machine).
 # Support code for the woven book: explains no physics.
 set -eu
 
@@ -45,11 +46,11 @@ if [ "${1:-}" = --page ]; then
   profile=$(mktemp -d)
   rc=0
   # shellcheck disable=SC2046
-  timeout 60 "$browser" $(chromium_flags) --user-data-dir="$profile" --window-size=1200,1600 --dump-dom "$url" \
+  timeout "${BOOK_TIMEOUT:-180}" "$browser" $(chromium_flags) --user-data-dir="$profile" --window-size=1200,1600 --dump-dom "$url" \
     > "$domdir/$name.html" 2> "$domdir/$name.log" || rc=$?
   rm -rf "$profile"; profile=$(mktemp -d)
   # shellcheck disable=SC2046
-  timeout 60 "$browser" $(chromium_flags) --user-data-dir="$profile" --hide-scrollbars \
+  timeout "${BOOK_TIMEOUT:-180}" "$browser" $(chromium_flags) --user-data-dir="$profile" --hide-scrollbars \
     --window-size=1200,1600 --screenshot="$screens/$name.png" "$url" \
     >> "$domdir/$name.log" 2>&1 || rc=$?
   rm -rf "$profile"
