@@ -62,7 +62,7 @@ The tilde of $\tilde S_\perp$ and the hat of $\hat k$ sit over their letters.
 
 The force $f_1^{(c)}$.
 
-![A figure of the fixture](../figures/quick/hcs_cooling.png)
+![A figure of the fixture: f1 against L1](../figures/quick/hcs_cooling.png)
 
 ![A paper-tier figure](../figures/paper/repro_fig2.png)
 
@@ -87,7 +87,7 @@ r *= 2.0; /* "second" part, @<<not a reference>> */
 ```
 EOF
 printf 'CHECKS += $(DATA)/checks/fixture.tsv\n' > "$t/chapters/01-good.mk"
-printf '# fixture\nfix.one\teq:km\tone row\t1\t1\t1e-12\tPASS\nfix.two\teq:km\ttwo rows\t2\t1\t1e-12\tERRATUM\n' \
+printf '# fixture\nfix.one\teq:km\tone row: f1^(c) of the 4x1 box at alpha = 0.85, chi^2/dof; rep.fig1.chi2 stays\t1\t1\t1e-12\tPASS\nfix.two\teq:km\ttwo rows\t2\t1\t1e-12\tERRATUM\n' \
   > "$t/checks/fixture.tsv"
 cat > "$t/chapters/02-bad.md" <<'EOF'
 # Fixture 2 — a bad chapter
@@ -166,7 +166,7 @@ for c in 01-good 02-bad 03a-one 03b-two; do
 done
 "$here/index.sh" "$t/book/manifest.tsv" quick "$t/checks/fixture.tsv" > "$t/index.md"
 "$here/page.sh" index "$t/index.md" "$t/book/index.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
-"$here/../report.sh" quick "$t/checks/fixture.tsv" > "$t/paper.md"
+"$here/../report.sh" quick "" "$t/checks/fixture.tsv" > "$t/paper.md"
 "$here/page.sh" report "$t/paper.md" "$t/book/paper.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
 cp "$here/book.css" "$here/book-check.js" "$t/book/"
 mkdir -p "$t/book/fonts"
@@ -194,6 +194,14 @@ expect "an accent is the spacing tilde U+02DC over its base, not the combining U
 expect "the hat: U+02C6 over its base" grep -q '<mo accent="true" stretchy="false">ˆ</mo>' "$g"
 expect "the page opens with a table of contents linking its sections" \
   sh -c 'grep -q "<nav id=\"TOC\"" "$1" && grep -q "href=\"#sec:fx-accent\"" "$1" && grep -q "href=\"#sec:fx-scripts\"" "$1"' - "$g"
+
+r=$t/book/paper.html
+tex() { grep -qF "application/x-tex\">$1<" "$2"; }
+expect "notation: the report sets f1^(c) as f_1^{(c)}" tex 'f_{1}^{{(}c{)}}' "$r"
+expect "notation: alpha, chi^2 and 4x1 as math" sh -c 'for x in "\\alpha" "\\chi^{2}" "4\\times 1"; do grep -qF "application/x-tex\">$x<" "$1" || exit 1; done' - "$r"
+expect "notation: a row id is left as written" sh -c 'grep -q "rep\.fig1\.chi2 stays" "$1" && ! grep -q "x-tex\">[^<]*chi_" "$1"' - "$r"
+expect "notation: the chapter's check table too" tex 'f_{1}^{{(}c{)}}' "$g"
+expect "notation: a figure caption's f1 and L1" sh -c 'grep -qF "application/x-tex\">f_{1}<" "$1" && grep -qF "application/x-tex\">\\mathcal L_{1}<" "$1"' - "$g"
 
 p1=$t/book/03a-one.html p2=$t/book/03b-two.html
 expect "parts: a chunk of the other part links to its page" grep -q 'class="chunk-ref" href="03b-two.html#chunk-2"' "$p1"
