@@ -235,7 +235,7 @@ caught "a section the table of contents does not link" "toc: section raw-section
 
 # A second scratch book, of one page: the good chapter made longer than the
 # window, its table of contents taken out, its math font missing.
-d=$t/book-defects
+d=$t/defects/book # its DOM dumps go to $t/defects/book-check, not over the first book's
 rm -rf "$d" && mkdir -p "$d"
 cp "$t/book/book.css" "$t/book/book-check.js" "$d/"
 awk '/<nav id="TOC"/ { skip = 1 } !skip { print } skip && /<\/nav>/ { skip = 0 }' "$g" |
