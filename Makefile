@@ -206,6 +206,9 @@ $(STAMPS)/stamped.mk: Makefile $(wildcard mk/*.mk chapters/*.mk) $(STAMPS)/overr
 $(foreach t,$(filter-out $(WB_UNSTAMPED),$(WB_STAMPED)),\
   $(eval $(t): private .EXTRA_PREREQS += $(STAMPS)/$(patsubst $(DATA)/%,%,$(t)).cmd))
 $(STAMPS)/%.cmd: $(STAMPS)/stamped.mk ;
+# (named here, so make knows every stamp before it reads .EXTRA_PREREQS: GNU make 4.3
+# crashes in snap_deps when they are first met there, as the paper tier's 200 are)
+$(patsubst $(DATA)/%,$(STAMPS)/%.cmd,$(filter-out $(WB_UNSTAMPED),$(WB_STAMPED))):
 endif
 
 # (the data too: a deleted data file reruns its program, not just gnuplot)
