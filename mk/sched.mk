@@ -27,3 +27,7 @@ paper-data-jobs: $(REP_ALL_SUMMARIES)
 	@printf '#@box %s\n' $(REP_ALL_SUMMARIES) > $(SCHED_JOBS).boxes
 WB_RECORD_GOALS += paper-data-jobs
 endif
+
+# A one-node Slurm cluster on this machine runs slurm-array.sh and
+# submit-tier.sh for real (as root; a SKIP line otherwise).
+CHECK_TAP += tests/test-slurm.sh

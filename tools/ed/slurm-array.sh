@@ -36,6 +36,7 @@ case "${1:-}" in -h|--help) usage; exit 0 ;; esac
 [ -n "${SLURM_ARRAY_TASK_ID:-}" ] || bad "no SLURM_ARRAY_TASK_ID: submit with sbatch --array"
 # sbatch runs a copy of this script from its spool folder: ed is found from the
 # submission folder, not from $0.
+[ -f tools/ed/slurm-array.sh ] && [ -f chapters/07-reproduction.mk ] || bad "started in $(pwd), not in the project root: submit from there"
 ed=${WB_BIN:-build/bin}/ed
 [ -x "$ed" ] || bad "$ed is not built (make all), or not submitted from the project root"
 mkdir -p "$OUT"

@@ -9,8 +9,8 @@
 set -euo pipefail
 usage() {
   cat <<'EOF'
-usage: OUT=DIR tools/ed/submit-tier.sh [--boxes GLOB] [--dry-run] [VAR=VALUE...]
-       tools/ed/submit-tier.sh --status|--wait [--boxes GLOB] [VAR=VALUE...]
+usage: OUT=DIR tools/ed/submit-tier.sh [--boxes GLOBS] [--dry-run] [VAR=VALUE...]
+       tools/ed/submit-tier.sh --status|--wait [--boxes GLOBS] [VAR=VALUE...]
 
 From the project root of a checkout on the cluster's shared file system:
 submit every simulation of the paper tier (chapters/07-reproduction.mk)
@@ -25,8 +25,9 @@ writes the manifest and the figures without running a simulation.
   OUT=DIR        folder for the job scripts and the Slurm logs (required to
                  submit): DIR/FIG/BOX/run-<seed>.sh, run-<seed>.log,
                  merge.sh, merge.log
-  --boxes GLOB   only the boxes FIG/NAME matching the shell pattern GLOB
-                 (e.g. 'fig2/*', 'fig1/a0.85_1x1'); default every box
+  --boxes GLOBS  only the boxes FIG/NAME matching one of the shell patterns
+                 GLOBS, separated by spaces (e.g. 'fig2/*' or
+                 'fig1/a0.85_1x1 modes/*'); default every box
   --dry-run      print what would be submitted (without asking the queue),
                  submit nothing; needs no Slurm
   --status       one line per box (done, running, queued, failed, to
@@ -55,6 +56,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+case " ${vars[*]:1} " in *" QUALITY="*) vars=("${vars[@]:1}") ;; esac   # the default QUALITY, unless given
 root=$(cd "$(dirname "$0")/../.." && pwd -P)
 [ "$(pwd -P)" = "$root" ] || bad "run it from the project root $root, not from $(pwd)"
 if [ $mode = submit ] || [ $mode = dry ]; then
@@ -68,40 +70,7 @@ fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# 1. What make would still run, recorded (mk/sched.mk); ed is built here.
-if ! SCHED_JOBS=$tmp/jobs make --no-print-directory -s "${vars[@]}" paper-data-jobs >&2; then
-  echo "submit-tier.sh: make paper-data-jobs ${vars[*]} failed (see above)" >&2; exit 1
-fi
-
-touch "$tmp/jobs"
-# 2. Per box: its key (the summary without .tsv), the seeds of its runs to do,
-# whether its merge is to do; the commands go to $tmp/cmd/<box>-run-<seed>.sh
-# and <box>-merge.sh, in make's order.
-mkdir -p "$tmp/cmd"
-awk -v cmd="$tmp/cmd" '
-  function key_of(t,   k, b) {
-    if (t ~ /\/runs\/[^\/]*_s[0-9]+\.tsv$/) {
-      k = t; sub(/\/runs\/[^\/]*$/, "", k); b = t; sub(/.*\//, "", b); sub(/_s[0-9]+\.tsv$/, "", b)
-      return k "/" b
-    }
-    k = t; sub(/\.tsv$/, "", k); sub(/\/k\//, "/", k)      # the modes merge is the box merge
-    return k
-  }
-  /^#@box / { k = substr($0, 7); sub(/\.tsv$/, "", k); if (k ~ /\/k\/[^\/]*$/) next
-              if (!(k in id)) { id[k] = ++n; box[n] = k }; file = ""; next }
-  /^#@job / { t = substr($0, 7); k = key_of(t)
-              if (!(k in id)) { print "submit-tier.sh: make runs " t ", which belongs to no box" > "/dev/stderr"; bad = 1; exit }
-              if (t ~ /\/runs\//) { s = t; sub(/.*_s/, "", s); sub(/\.tsv$/, "", s)
-                                    if (!((k, s) in has)) { has[k, s] = 1; seeds[k] = seeds[k] (seeds[k] == "" ? "" : ",") s }
-                                    file = cmd "/" id[k] "-run-" s ".sh" }
-              else { merge[k] = 1; file = cmd "/" id[k] "-merge.sh" }
-              next }
-  file != "" { print >> file; close(file) }
-  END { if (bad) exit 1
-        for (i = 1; i <= n; i++) { k = box[i]; printf "%d\t%s\t%s\t%d\n", i, k, seeds[k] == "" ? "-" : seeds[k], merge[k] + 0 } }
-' "$tmp/jobs.boxes" "$tmp/jobs" > "$tmp/plan" || exit 1
-
-# 3. The jobs of this user in the queue: name, state, reason.
+# The jobs of this user in the queue: id, name, state, reason.
 queue() {
   if [ $mode = dry ]; then return 0; fi      # a dry run does not ask the queue
   squeue -h -u "$(id -un)" -o '%i|%j|%T|%r' 2> "$tmp/squeue.err" || {
@@ -116,11 +85,53 @@ state() {
     $2 == a || $2 == b { n++; if ($3 == "RUNNING" || $3 == "COMPLETING") r++; else if ($4 ~ /DependencyNeverSatisfied/) f++ }
     END { print (r ? "running" : f ? "failed" : n ? "queued" : "todo") }' "$tmp/queue"
 }
-selected() { local n=${1#"$root"/}; n=${n%/*}; n=${n##*/}/${1##*/}; [[ $n == $boxes ]] && echo "$n"; }
+# selected KEY: prints FIG/NAME when it matches one of the --boxes patterns
+read -r -a pats <<< "$boxes"
+selected() {
+  local n=${1#"$root"/} p
+  n=${n%/*}; n=${n##*/}/${1##*/}
+  for p in "${pats[@]}"; do [[ $n == $p ]] && { echo "$n"; return 0; }; done
+  return 1
+}
+
+# plan: what make would still run, per box, into $tmp/plan
+plan() {
+  # What make would still run, recorded (mk/sched.mk); ed is built here.
+  rm -rf "$tmp/jobs" "$tmp/jobs.boxes" "$tmp/cmd"
+  if ! SCHED_JOBS=$tmp/jobs make --no-print-directory -s "${vars[@]}" paper-data-jobs >&2; then
+    echo "submit-tier.sh: make paper-data-jobs ${vars[*]} failed (see above)" >&2; exit 1
+  fi
+  touch "$tmp/jobs"
+  # Per box: its key (the summary without .tsv), the seeds of its runs to do,
+  # whether its merge is to do; the commands go to $tmp/cmd/<box>-run-<seed>.sh
+  # and <box>-merge.sh, in make's order.
+  mkdir -p "$tmp/cmd"
+  awk -v cmd="$tmp/cmd" '
+    function key_of(t,   k, b) {
+      if (t ~ /\/runs\/[^\/]*_s[0-9]+\.tsv$/) {
+        k = t; sub(/\/runs\/[^\/]*$/, "", k); b = t; sub(/.*\//, "", b); sub(/_s[0-9]+\.tsv$/, "", b)
+        return k "/" b
+      }
+      k = t; sub(/\.tsv$/, "", k); sub(/\/k\//, "/", k)      # the modes merge is the box merge
+      return k
+    }
+    /^#@box / { k = substr($0, 7); sub(/\.tsv$/, "", k); if (k ~ /\/k\/[^\/]*$/) next
+                if (!(k in id)) { id[k] = ++n; box[n] = k }; file = ""; next }
+    /^#@job / { t = substr($0, 7); k = key_of(t)
+                if (!(k in id)) { print "submit-tier.sh: make runs " t ", which belongs to no box" > "/dev/stderr"; bad = 1; exit }
+                if (t ~ /\/runs\//) { s = t; sub(/.*_s/, "", s); sub(/\.tsv$/, "", s)
+                                      if (!((k, s) in has)) { has[k, s] = 1; seeds[k] = seeds[k] (seeds[k] == "" ? "" : ",") s }
+                                      file = cmd "/" id[k] "-run-" s ".sh" }
+                else { merge[k] = 1; file = cmd "/" id[k] "-merge.sh" }
+                next }
+    file != "" { print >> file; close(file) }
+    END { if (bad) exit 1
+          for (i = 1; i <= n; i++) { k = box[i]; printf "%d\t%s\t%s\t%d\n", i, k, seeds[k] == "" ? "-" : seeds[k], merge[k] + 0 } }
+  ' "$tmp/jobs.boxes" "$tmp/jobs" > "$tmp/plan" || exit 1
+}
 
 report() {
   local i k seeds merge n st total=0 nd=0 nr=0 nq=0 nf=0 nt=0
-  queue > "$tmp/queue"
   while IFS=$'\t' read -r i k seeds merge; do
     n=$(selected "$k") || continue
     st=$(state "$k" "$seeds" "$merge")
@@ -140,20 +151,33 @@ report() {
   [ $total -gt 0 ] || bad "no box matches --boxes '$boxes'"
   if [ $nd = $total ]; then echo "status: all $total boxes done (${vars[*]}); make paper-data writes the manifest and the figures"
   else echo "status: $total boxes: $nd done, $nr running, $nq queued, $nf failed, $nt to submit (${vars[*]})"; fi
-  busy=$((nr + nq))
   all_done=$([ $nd = $total ] && echo 1 || echo 0)
 }
 
-case $mode in
-  status) report verbose; exit 0 ;;
-  wait)   while report quiet > /dev/null && [ $busy -gt 0 ]; do sleep 5; done
-          report verbose; [ "$all_done" = 1 ]; exit ;;
-esac
+# waiting: exit 0 when a job of a selected box (of any tier: the queue knows the
+# boxes by name, FIG/NAME the end of the job name) is queued or running
+waiting() {
+  local name reason k n p
+  while IFS="|" read -r _ name _ reason; do
+    case $name in wb:*) ;; *) continue ;; esac
+    case $reason in *DependencyNeverSatisfied*) continue ;; esac
+    k=${name#wb:}; k=${k%:merge}; n=${k%/*}; n=${n##*/}/${k##*/}
+    for p in "${pats[@]}"; do [[ $n == $p ]] && return 0; done
+  done < "$tmp/queue"
+  return 1
+}
+
+if [ $mode = wait ]; then
+  while queue > "$tmp/queue" && waiting; do sleep 2; done
+  mode=status waited=1
+fi
+# The queue first, then make: a job that ends in between is seen done by make.
+queue > "$tmp/queue"; plan
+if [ $mode = status ]; then report verbose; [ "$all_done" = 1 ] || [ -z "${waited:-}" ]; exit; fi
 
 # 4. Submit what is neither done nor in the queue.
 mkdir -p "$OUT"
 out=$(cd "$OUT" && pwd -P)
-queue > "$tmp/queue"
 nd=0 nb=0 ns=0 ntask=0 nmerge=0
 while IFS=$'\t' read -r i k seeds merge; do
   n=$(selected "$k") || continue

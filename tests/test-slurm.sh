@@ -1,0 +1,294 @@
+#!/bin/sh
+# test-slurm.sh -- TAP lines: the paper tier's Slurm path (tools/ed/slurm-array.sh,
+# tools/ed/submit-tier.sh, mk/sched.mk; issue 31) on a real Slurm: a one-node
+# cluster started here from Debian's packages (slurm-wlm, munge; installed
+# when missing, as root) -- munged, slurmctld and slurmd with a slurm.conf, a
+# MUNGE key, state and spool folders of their own in a temporary folder, on
+# free ports of 127.0.0.1, the node with CPUs=2 -- and stopped again at exit,
+# failure included (no job, daemon or file of it is left).
+#   - slurm-array.sh as a job array of 3 seeds plus the dependent merge: each
+#     summary and the merge equal, value for value (time lines aside), the
+#     same seeds run here one after the other and `ed merge`;
+#   - submit-tier.sh on a small quick tier (two boxes, one with structure
+#     factors): the merged summaries equal those that make itself writes for
+#     the same boxes here; a second submission while they run submits nothing;
+#     a deleted run is all a later submission submits; a failing run makes
+#     the box "failed", and a new submission cancels its stuck merge.
+# Before the cluster, without Slurm: the paper tier's job list (a dry run of
+# every box at QUALITY=paper: GNU make 4.3 crashed there before the stamps
+# were named, Makefile "parameters") and the bad submissions (exit 2, one line).
+# Not root, or the packages not installable: the Slurm part is one SKIP line.
+# About a minute.  Support code: explains no physics.
+set -u
+# shellcheck source=SCRIPTDIR/lib.sh
+. "$(dirname "$0")/lib.sh"
+export WB_BIN
+ed=$WB_BIN/ed
+sub=tools/ed/submit-tier.sh
+root=$(pwd -P)
+# The make that submit-tier.sh runs is not the make check around this test:
+# its own flags, the sanitizer build (and its programs) when WB_BIN is it.
+unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
+san=0; case $WB_BIN in build/san/*) san=1 ;; esac
+wb_tmpdir
+
+# one_line RC WANT FILE: exit 0 when RC is WANT and FILE has exactly one line
+one_line() { [ "$1" = "$2" ] && [ "$(wc -l < "$3")" = 1 ]; }
+# same A B: the two summaries have the same non-timing values (and some)
+same() { [ -s "$1" ] && [ -s "$2" ] && values "$1" > "$tmp/a" && values "$2" > "$tmp/b" && [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; }
+
+# ---------------------------------------------------------------- without Slurm
+boxes="fig2/a1_1x1 fig1/a0.85_0.5x1"
+tv="QUALITY=quick SAN=$san DATA=$tmp/data STAMPS=$tmp/stamps"
+# The paper tier's job list runs in the background while the cluster starts
+# (no other make runs meanwhile: they would share $(B)); make_checks waits for it.
+OUT=$tmp/dry "$sub" --dry-run SAN=$san STAMPS="$tmp/stamps-paper" > "$tmp/dry.out" 2> "$tmp/dry.err" &
+dry=$!
+on_exit() { [ -z "$dry" ] || wait "$dry"; }
+make_checks() {
+  wait "$dry"
+  rc=$?
+  dry=""
+  last=$(tail -1 "$tmp/dry.out")
+  n=$(echo "$last" | sed -n 's/^submit-tier.sh: \([0-9]*\) boxes to submit, \([0-9]*\) done.*/\1 \2/p')
+  figs=$(sed -n 's|^submit-tier.sh: \([a-z0-9]*\)/.*|\1|p' "$tmp/dry.out" | sort -u | paste -sd' ')
+  if [ $rc = 0 ] && [ -n "$n" ] && [ "$(grep -c 'would submit runs' "$tmp/dry.out")" = "${n% *}" ]; then
+    ok "submit-tier.sh --dry-run at QUALITY=paper lists the tier: $last (figures: $figs)"
+  else nok "submit-tier.sh --dry-run at QUALITY=paper exits $rc: $(tail -1 "$tmp/dry.err") $last"; fi
+  # shellcheck disable=SC2086 # tv is a list of make variables
+  OUT=$tmp/x "$sub" --dry-run --boxes 'fig9/*' $tv > "$tmp/out" 2> "$tmp/err"
+  rc=$?
+  if one_line $rc 2 "$tmp/err" && grep -q "fig9" "$tmp/err"; then ok "submit-tier.sh --boxes matching no box exits 2 with one line"
+  else nok "submit-tier.sh --boxes 'fig9/*' exits $rc: $(tail -2 "$tmp/err")"; fi
+}
+
+env -u OUT "$sub" QUALITY=quick > "$tmp/out" 2> "$tmp/err"
+rc=$?
+if one_line $rc 2 "$tmp/err" && grep -q OUT "$tmp/err"; then ok "submit-tier.sh without OUT exits 2 with one line naming OUT"
+else nok "submit-tier.sh without OUT exits $rc: $(head -2 "$tmp/err")"; fi
+(cd "$tmp" && OUT=x "$root/$sub" QUALITY=quick) > "$tmp/out" 2> "$tmp/err"
+rc=$?
+if one_line $rc 2 "$tmp/err" && grep -q "project root" "$tmp/err"; then ok "submit-tier.sh from outside the project root exits 2 with one line"
+else nok "submit-tier.sh from outside the project root exits $rc: $(head -2 "$tmp/err")"; fi
+OUT=$tmp/x "$sub" --no-such-option > "$tmp/out" 2> "$tmp/err"
+one_line $? 2 "$tmp/err"
+check $? "submit-tier.sh --no-such-option exits 2 with one line"
+(cd "$tmp" && OUT=$tmp/o SLURM_ARRAY_TASK_ID=1 "$root/tools/ed/slurm-array.sh" --d 2) > "$tmp/out" 2> "$tmp/err"
+rc=$?
+if one_line $rc 2 "$tmp/err" && grep -q "project root" "$tmp/err"; then ok "slurm-array.sh started outside the project root exits 2 with one line"
+else nok "slurm-array.sh outside the project root exits $rc: $(head -2 "$tmp/err")"; fi
+for s in "$sub" tools/ed/slurm-job.sh; do
+  "$s" --help > "$tmp/help" 2>&1
+  rc=$?
+  if [ $rc = 0 ] && grep -q '^usage:' "$tmp/help"; then ok "$(basename "$s") --help prints its usage and exits 0"
+  else nok "$(basename "$s") --help exits $rc"; fi
+done
+
+# ---------------------------------------------------------------- the cluster
+if [ "$(id -u)" != 0 ]; then make_checks; skip "not root: no Slurm cluster started (slurm-wlm and munge need root to install and run)"; exit 0; fi
+need=""
+for p in slurm-wlm munge; do dpkg-query -W -f='${Status}\n' $p 2>/dev/null | grep -q 'install ok installed' || need="$need $p"; done
+if [ -n "$need" ]; then
+  # No service of the packages may start (there is no init here, and the test
+  # runs its own): Debian's policy-rc.d says so to invoke-rc.d.
+  policy=""
+  if [ ! -e /usr/sbin/policy-rc.d ]; then printf '#!/bin/sh\nexit 101\n' > /usr/sbin/policy-rc.d; chmod +x /usr/sbin/policy-rc.d; policy=1; fi
+  # shellcheck disable=SC2086 # need is a list of package names
+  { DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $need ||
+    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $need; }; } > "$tmp/apt.log" 2>&1
+  rc=$?
+  [ -n "$policy" ] && rm -f /usr/sbin/policy-rc.d
+  if [ $rc != 0 ]; then make_checks; skip "apt-get could not install$need (exit $rc: $(tail -1 "$tmp/apt.log")): no Slurm cluster"; exit 0; fi
+fi
+for c in munged mungekey slurmctld slurmd sbatch squeue scontrol scancel sinfo; do
+  command -v $c > /dev/null || { make_checks; skip "$c missing after installing slurm-wlm and munge: no Slurm cluster"; exit 0; }
+done
+
+# A free TCP port of 127.0.0.1 (none listening), above 20000.
+free_port() {
+  while :; do
+    p=$(awk 'BEGIN { srand(); print 20000 + int(rand() * 40000) }')
+    ss -Htln "sport = :$p" 2> /dev/null | grep -q . || { echo "$p"; return; }
+    sleep 1
+  done
+}
+c=$tmp/cluster
+mkdir -p "$c/state" "$c/spool"
+export SLURM_CONF=$c/slurm.conf
+on_exit() {
+  # every job of this cluster, then its daemons, then munged: by their pid files
+  [ -z "$dry" ] || wait "$dry"
+  if [ -s "$c/slurmctld.pid" ]; then
+    timeout 10 scancel --quiet --user=root 2> /dev/null
+    i=0; while [ $i -lt 20 ] && [ -n "$(timeout 5 squeue -h 2> /dev/null)" ]; do sleep 1; i=$((i + 1)); done
+    timeout 10 scontrol shutdown > /dev/null 2>&1
+  fi
+  for f in slurmd slurmctld munged; do
+    [ -s "$c/$f.pid" ] || continue
+    pid=$(cat "$c/$f.pid")
+    i=0; while [ $i -lt 10 ] && kill -0 "$pid" 2> /dev/null; do sleep 1; i=$((i + 1)); [ $i = 5 ] && kill "$pid" 2> /dev/null; done
+    kill -9 "$pid" 2> /dev/null
+  done
+  return 0
+}
+
+host=$(hostname -s)
+ctl_port=$(free_port); d_port=$(free_port)
+while [ "$d_port" = "$ctl_port" ]; do d_port=$(free_port); done
+mungekey --create --keyfile="$c/munge.key" > /dev/null 2>&1 || dd if=/dev/urandom of="$c/munge.key" bs=128 count=1 2> /dev/null
+chmod 600 "$c/munge.key"
+munged --force --key-file="$c/munge.key" --socket="$c/munge.sock" --pid-file="$c/munged.pid" \
+  --log-file="$c/munged.log" --seed-file="$c/munged.seed" > "$c/munged.out" 2>&1
+check $? "munged starts (its own key and socket in the test's folder)"
+cat > "$SLURM_CONF" <<EOF
+# a one-node cluster of tests/test-slurm.sh: this machine, 2 CPUs
+ClusterName=wbtest
+SlurmctldHost=$host(127.0.0.1)
+SlurmctldPort=$ctl_port
+SlurmdPort=$d_port
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$c/munge.sock
+StateSaveLocation=$c/state
+SlurmdSpoolDir=$c/spool
+SlurmctldPidFile=$c/slurmctld.pid
+SlurmdPidFile=$c/slurmd.pid
+SlurmctldLogFile=$c/slurmctld.log
+SlurmdLogFile=$c/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/none
+MpiDefault=none
+SwitchType=switch/none
+SchedulerType=sched/builtin
+SchedulerParameters=sched_interval=2
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+ReturnToService=2
+MinJobAge=600
+KillWait=5
+NodeName=wbnode NodeHostname=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=2000 State=UNKNOWN
+PartitionName=wb Nodes=wbnode Default=YES MaxTime=INFINITE State=UP
+EOF
+# The daemons (and so the jobs) run at nice 10: the machine is shared.
+nice -n 10 slurmctld > "$c/slurmctld.out" 2>&1 && nice -n 10 slurmd -N wbnode > "$c/slurmd.out" 2>&1
+rc=$?
+i=0
+while [ $rc = 0 ] && [ $i -lt 30 ] && [ "$(timeout 5 sinfo -h -n wbnode -o %T 2> /dev/null)" != idle ]; do sleep 1; i=$((i + 1)); done
+st=$(timeout 5 sinfo -h -n wbnode -o '%T %c' 2> /dev/null)
+if [ "$st" = "idle 2" ]; then ok "slurmctld and slurmd start: node wbnode idle with 2 CPUs (ports $ctl_port, $d_port)"
+else make_checks; nok "the one-node cluster did not come up (sinfo: '$st'; $(tail -1 "$c/slurmctld.log" 2> /dev/null))"; exit 0; fi
+
+# wait_jobs IDS SECONDS: until none of the jobs IDS (comma-separated) is queued
+wait_jobs() {
+  i=0
+  while [ $i -lt "$2" ] && [ -n "$(timeout 5 squeue -h -j "$1" 2> /dev/null)" ]; do sleep 1; i=$((i + 1)); done
+  [ $i -lt "$2" ]
+}
+
+# ---------------------------------------------------------------- slurm-array.sh
+opts="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 50 --transient 5"
+mkdir -p "$tmp/serial"
+rc=0; files=""
+for s in 1 2 3; do
+  # shellcheck disable=SC2086 # opts is a list of options
+  "$ed" $opts --seed "$s" --progress 0 --out "$tmp/serial/r$s.tsv" > /dev/null || rc=1
+  files="$files $tmp/serial/r$s.tsv"
+done
+# shellcheck disable=SC2086
+"$ed" merge $files > "$tmp/serial/merged.tsv" || rc=1
+check $rc "the serial reference: 3 realizations and ed merge"
+a=$tmp/array
+# shellcheck disable=SC2086
+jid=$(OUT=$a sbatch --parsable --array=1-3 --output="$tmp/array-%a.log" tools/ed/slurm-array.sh $opts 2> "$tmp/err")
+mid=$(sbatch --parsable --dependency=afterok:"$jid" --output="$tmp/array-merge.log" \
+        --wrap "$ed merge $a/r1.tsv $a/r2.tsv $a/r3.tsv > $a/merged.tsv.tmp && mv $a/merged.tsv.tmp $a/merged.tsv" 2>> "$tmp/err")
+if [ -n "$jid" ] && [ -n "$mid" ]; then ok "sbatch takes slurm-array.sh as an array of 3 (job $jid) and the merge after it (job $mid)"
+else nok "sbatch refused the array or the merge: $(head -1 "$tmp/err")"; fi
+wait_jobs "$jid,$mid" 90
+check $? "the array and its merge finish within 90 s"
+bad=""
+for s in 1 2 3; do same "$a/r$s.tsv" "$tmp/serial/r$s.tsv" || bad="$bad $s"; done
+if [ -z "$bad" ]; then ok "slurm-array.sh: seeds 1..3 give the serial summaries"
+else nok "slurm-array.sh: seed(s)$bad differ from the serial run ($(head -1 "$tmp/array-1.log" 2> /dev/null))"; fi
+same "$a/merged.tsv" "$tmp/serial/merged.tsv"
+check $? "the dependent merge equals ed merge of the serial files"
+
+# ---------------------------------------------------------------- submit-tier.sh
+make_checks
+# tier VAR=VALUE...: submit-tier.sh on the two boxes of the test's tier
+tier() { OUT=$tmp/jobs "$sub" --boxes "$boxes" $tv "$@" > "$tmp/tier.out" 2> "$tmp/tier.err"; }
+tier
+rc=$?
+if [ $rc = 0 ] && grep -q "^submit-tier.sh: 2 boxes submitted (3 array tasks, 2 merges)" "$tmp/tier.out"; then ok "submit-tier.sh submits the two boxes: 3 array tasks, 2 merges"
+else nok "submit-tier.sh exits $rc: $(tail -1 "$tmp/tier.out") $(tail -1 "$tmp/tier.err")"; fi
+tier
+if grep -q "^submit-tier.sh: 0 boxes submitted .*, 2 queued or running" "$tmp/tier.out"; then ok "submitted again at once, it submits nothing: both boxes are queued or running"
+else nok "a second submission: $(tail -1 "$tmp/tier.out") $(tail -1 "$tmp/tier.err")"; fi
+timeout 120 "$sub" --wait --boxes "$boxes" $tv > "$tmp/wait.out" 2> "$tmp/wait.err"
+rc=$?
+if [ $rc = 0 ] && grep -q "^status: all 2 boxes done" "$tmp/wait.out"; then ok "submit-tier.sh --wait: $(tail -1 "$tmp/wait.out" | cut -d';' -f1)"
+else nok "submit-tier.sh --wait exits $rc: $(tail -1 "$tmp/wait.out") $(tail -1 "$tmp/wait.err")"; fi
+
+# The same boxes made here by make itself, the reference (WB_RECORD=1: without
+# command stamps, which only decide what to remake).
+make --no-print-directory -s WB_RECORD=1 QUALITY=quick SAN=$san DATA="$tmp/local" \
+  "$tmp/local/ed/fig2/a1_1x1.tsv" "$tmp/local/ed/fig1/a0.85_0.5x1.tsv" > "$tmp/make.log" 2>&1
+check $? "make writes the same two boxes locally"
+# compare: every summary of the two boxes, merged, runs and structure factors
+compare() {
+  bad="" n=0
+  for f in fig2/a1_1x1.tsv fig2/runs/a1_1x1_s1.tsv fig1/a0.85_0.5x1.tsv fig1/k/a0.85_0.5x1.tsv \
+           fig1/runs/a0.85_0.5x1_s1.tsv fig1/runs/a0.85_0.5x1_s2.tsv fig1/runs/k/a0.85_0.5x1_s2.tsv; do
+    n=$((n + 1)); same "$tmp/data/ed/$f" "$tmp/local/ed/$f" || bad="$bad $f"
+  done
+  if [ -z "$bad" ]; then ok "$1: the $n summaries (merged, runs, structure factors) equal make's, value for value"
+  else nok "$1: differ from make's:$bad"; fi
+}
+compare "through Slurm"
+
+# Resume: a box whose merge and one realization are missing (make keeps the
+# other: .SECONDARY) gets that realization and the merge, nothing else.
+rm -f "$tmp/data/ed/fig1/runs/a0.85_0.5x1_s2.tsv" "$tmp/data/ed/fig1/a0.85_0.5x1.tsv"
+tier
+if grep -q "^submit-tier.sh: fig1/a0.85_0.5x1: runs 2 (job [0-9]*), merge" "$tmp/tier.out" &&
+   grep -q "^submit-tier.sh: 1 boxes submitted (1 array tasks, 1 merges), 1 done" "$tmp/tier.out"; then
+  ok "a box missing its merge and seed 2: a new submission submits seed 2 and the merge only"
+else nok "resubmission after a deleted run: $(grep fig1 "$tmp/tier.out") $(tail -1 "$tmp/tier.out")"; fi
+timeout 120 "$sub" --wait --boxes "$boxes" $tv > "$tmp/wait.out" 2>&1
+check $? "submit-tier.sh --wait after the resubmission: $(tail -1 "$tmp/wait.out" | cut -d';' -f1)"
+compare "resumed"
+tier
+grep -q "^submit-tier.sh: 0 boxes submitted (0 array tasks, 0 merges), 2 done" "$tmp/tier.out"
+check $? "with everything done, a submission submits nothing"
+
+# A failing realization (its folder of runs made a plain file: mkdir fails in
+# the job): the box is "failed", --wait exits non-zero, and a new submission
+# cancels the merge that waits.
+rm -rf "$tmp/data/ed/fig2/runs" "$tmp/data/ed/fig2/a1_1x1.tsv"
+: > "$tmp/data/ed/fig2/runs"
+fv=$tv
+# shellcheck disable=SC2086
+OUT=$tmp/jobs-fail "$sub" --boxes fig2/a1_1x1 $fv > "$tmp/fail.out" 2>&1
+m1=$(sed -n 's/.*merge (job \([0-9]*\)).*/\1/p' "$tmp/fail.out")
+# shellcheck disable=SC2086
+timeout 60 "$sub" --wait --boxes fig2/a1_1x1 $fv > "$tmp/wait.out" 2>&1
+rc=$?
+if [ $rc != 0 ] && grep -q "^fig2/a1_1x1 *failed" "$tmp/wait.out"; then ok "a failing realization: --status says failed, --wait exits $rc"
+else nok "a failing realization: --wait exits $rc: $(head -1 "$tmp/wait.out")"; fi
+# shellcheck disable=SC2086
+OUT=$tmp/jobs-fail "$sub" --boxes fig2/a1_1x1 $fv > "$tmp/fail.out" 2>&1
+sleep 1
+if [ -n "$m1" ] && [ -z "$(timeout 5 squeue -h -j "$m1" 2> /dev/null)" ] && grep -q "^submit-tier.sh: 1 boxes submitted" "$tmp/fail.out"; then
+  ok "submitted again, the failed box's waiting merge (job $m1) is cancelled and the box submitted anew"
+else nok "resubmitting a failed box: merge job '$m1' $(timeout 5 squeue -h -j "$m1" 2> /dev/null); $(tail -1 "$tmp/fail.out")"; fi
+
+on_exit
+left=""
+for f in slurmd slurmctld munged; do [ -s "$c/$f.pid" ] && kill -0 "$(cat "$c/$f.pid")" 2> /dev/null && left="$left $f"; done
+if [ -z "$left" ]; then ok "the cluster is stopped: no slurmctld, slurmd or munged of the test left"
+else nok "still running after the test:$left"; fi
