@@ -31,3 +31,5 @@ endif
 # A one-node Slurm cluster on this machine runs slurm-array.sh and
 # submit-tier.sh for real (as root; a SKIP line otherwise).
 CHECK_TAP += tests/test-slurm.sh
+# tools/ed/parallel.sh --sshloginfile through a real sshd on 127.0.0.1 (root; else SKIP).
+CHECK_TAP += tests/test-ssh.sh
