@@ -206,8 +206,8 @@ $(STAMPS)/stamped.mk: Makefile $(wildcard mk/*.mk chapters/*.mk) $(STAMPS)/overr
 $(foreach t,$(filter-out $(WB_UNSTAMPED),$(WB_STAMPED)),\
   $(eval $(t): private .EXTRA_PREREQS += $(STAMPS)/$(patsubst $(DATA)/%,%,$(t)).cmd))
 $(STAMPS)/%.cmd: $(STAMPS)/stamped.mk ;
-# (named here, so make knows every stamp before it reads .EXTRA_PREREQS: GNU make 4.3
-# crashes in snap_deps when they are first met there, as the paper tier's 200 are)
+# (named here first: GNU make 4.3 crashed in snap_deps, reading .EXTRA_PREREQS, when
+# the paper tier's 200 run stamps were first met there; tests/test-slurm.sh, dry run)
 $(patsubst $(DATA)/%,$(STAMPS)/%.cmd,$(filter-out $(WB_UNSTAMPED),$(WB_STAMPED))):
 endif
 

@@ -43,3 +43,25 @@ scratch_clone() {
   r=$tmp/r
   git clone -q "$@" . "$r" 2> /dev/null || { nok "git clone of the checkout failed"; exit 0; }
 }
+
+# serial_ref DIR N OPTION...: the reference of the tests of parallel runs
+# (tests/test-ssh.sh, tests/test-slurm.sh): ed OPTION... with the seeds 1..N
+# one after the other into DIR/r<seed>.tsv, and their ed merge into
+# DIR/merged.tsv; exit status 1 when one fails.
+serial_ref() {
+  _d=$1 _n=$2; shift 2
+  mkdir -p "$_d" || return 1
+  _k=1 _rc=0
+  while [ $_k -le "$_n" ]; do
+    "$WB_BIN/ed" "$@" --seed $_k --progress 0 --out "$_d/r$_k.tsv" > /dev/null || _rc=1
+    _k=$((_k + 1))
+  done
+  _k=$_n; set --
+  while [ "$_k" -ge 1 ]; do set -- "$_d/r$_k.tsv" "$@"; _k=$((_k - 1)); done
+  "$WB_BIN/ed" merge "$@" > "$_d/merged.tsv" || _rc=1
+  return $_rc
+}
+# same A B: exit 0 when the two ed summaries have the same non-timing values
+# (values, above) and at least one (an empty file equals an empty file, which
+# proves nothing); uses $tmp/a and $tmp/b.
+same() { [ -s "$1" ] && [ -s "$2" ] && values "$1" > "$tmp/a" && values "$2" > "$tmp/b" && [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; }

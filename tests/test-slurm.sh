@@ -34,8 +34,6 @@ wb_tmpdir
 
 # one_line RC WANT FILE: exit 0 when RC is WANT and FILE has exactly one line
 one_line() { [ "$1" = "$2" ] && [ "$(wc -l < "$3")" = 1 ]; }
-# same A B: the two summaries have the same non-timing values (and some)
-same() { [ -s "$1" ] && [ -s "$2" ] && values "$1" > "$tmp/a" && values "$2" > "$tmp/b" && [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; }
 
 # ---------------------------------------------------------------- without Slurm
 boxes="fig2/a1_1x1 fig1/a0.85_0.5x1"
@@ -192,16 +190,9 @@ wait_jobs() {
 
 # ---------------------------------------------------------------- slurm-array.sh
 opts="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 50 --transient 5"
-mkdir -p "$tmp/serial"
-rc=0; files=""
-for s in 1 2 3; do
-  # shellcheck disable=SC2086 # opts is a list of options
-  "$ed" $opts --seed "$s" --progress 0 --out "$tmp/serial/r$s.tsv" > /dev/null || rc=1
-  files="$files $tmp/serial/r$s.tsv"
-done
-# shellcheck disable=SC2086
-"$ed" merge $files > "$tmp/serial/merged.tsv" || rc=1
-check $rc "the serial reference: 3 realizations and ed merge"
+# shellcheck disable=SC2086 # opts is a list of options
+serial_ref "$tmp/serial" 3 $opts
+check $? "the serial reference: 3 realizations and ed merge"
 a=$tmp/array
 # shellcheck disable=SC2086
 jid=$(OUT=$a sbatch --parsable --array=1-3 --output="$tmp/array-%a.log" tools/ed/slurm-array.sh $opts 2> "$tmp/err")
@@ -220,8 +211,9 @@ check $? "the dependent merge equals ed merge of the serial files"
 
 # ---------------------------------------------------------------- submit-tier.sh
 make_checks
-# tier VAR=VALUE...: submit-tier.sh on the two boxes of the test's tier
-tier() { OUT=$tmp/jobs "$sub" --boxes "$boxes" $tv "$@" > "$tmp/tier.out" 2> "$tmp/tier.err"; }
+# tier: submit-tier.sh on the two boxes of the test's tier
+# shellcheck disable=SC2086 # tv is a list of make variables
+tier() { OUT=$tmp/jobs "$sub" --boxes "$boxes" $tv > "$tmp/tier.out" 2> "$tmp/tier.err"; }
 tier
 rc=$?
 if [ $rc = 0 ] && grep -q "^submit-tier.sh: 2 boxes submitted (3 array tasks, 2 merges)" "$tmp/tier.out"; then ok "submit-tier.sh submits the two boxes: 3 array tasks, 2 merges"

@@ -15,7 +15,6 @@ set -u
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
 export WB_BIN
-ed=$WB_BIN/ed
 par=tools/ed/parallel.sh
 
 if ! command -v parallel > /dev/null 2>&1; then skip "GNU parallel is not installed (make deps): no test over ssh"; exit 0; fi
@@ -77,17 +76,9 @@ if [ $rc = 0 ] && ssh $sshopt root@127.0.0.1 true 2>> "$s/ssh.err"; then ok "ssh
 else skip "no sshd could be started here (sshd exit $rc; $(tail -1 "$s/sshd.log" 2> /dev/null) $(tail -1 "$s/ssh.err"))"; exit 0; fi
 
 opts="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 50 --transient 5"
-same() { [ -s "$1" ] && [ -s "$2" ] && values "$1" > "$tmp/a" && values "$2" > "$tmp/b" && [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; }
-mkdir -p "$tmp/serial"
-rc=0; files=""
-for k in 1 2 3; do
-  # shellcheck disable=SC2086 # opts is a list of options
-  "$ed" $opts --seed "$k" --progress 0 --out "$tmp/serial/r$k.tsv" > /dev/null || rc=1
-  files="$files $tmp/serial/r$k.tsv"
-done
-# shellcheck disable=SC2086
-"$ed" merge $files > "$tmp/serial/merged.tsv" || rc=1
-check $rc "the serial reference: 3 realizations and ed merge"
+# shellcheck disable=SC2086 # opts is a list of options
+serial_ref "$tmp/serial" 3 $opts
+check $? "the serial reference: 3 realizations and ed merge"
 
 echo "2/ssh $sshopt root@127.0.0.1" > "$s/login"
 before=$(grep -c "Accepted publickey" "$s/sshd.log")

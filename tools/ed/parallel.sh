@@ -1,7 +1,7 @@
 #!/bin/sh
 # tools/ed/parallel.sh -- run independent realizations of ed with GNU parallel
 # and merge them (chapter 6, Section @sec:ed-realizations).  Support code: explains no physics.
-# Tested locally by tests/test-ed-parallel.sh (make check).
+# Tested locally by tests/test-ed-parallel.sh, over ssh by tests/test-ssh.sh (make check).
 set -eu
 usage() {
   cat <<'EOF'

@@ -5,5 +5,5 @@
 # and runs nothing.  Support code: explains no physics.
 [ -n "${SCHED_JOBS:-}" ] && [ -n "${SCHED_TARGET:-}" ] && [ $# -ge 2 ] || {
   echo "sched-record.sh: only make paper-data-jobs runs this (SCHED_JOBS, SCHED_TARGET and a command needed)" >&2; exit 2; }
-eval "cmd=\${$#}"
+for cmd; do :; done          # the last argument
 printf '#@job %s\n%s\n' "$SCHED_TARGET" "$cmd" >> "$SCHED_JOBS"

@@ -10,7 +10,9 @@
 # Task k uses seed k and writes $OUT/r<k>.tsv.  When all tasks are done:
 #   sbatch --dependency=afterok:<jobid> --wrap "build/bin/ed merge $OUT/r*.tsv > $OUT/merged.tsv.tmp && mv $OUT/merged.tsv.tmp $OUT/merged.tsv"
 # (--wrap runs /bin/sh; use a fresh OUT, the glob takes every r*.tsv there),
-# or run the merge by hand.  A realization of 1e5 collisions per particle
+# or run the merge by hand (tests/test-slurm.sh does both on a one-node
+# cluster; tools/ed/submit-tier.sh submits the whole paper tier this way).
+# A realization of 1e5 collisions per particle
 # at N = 80 takes about a minute on one core of the development machine.
 #SBATCH --job-name=ed
 #SBATCH --ntasks=1

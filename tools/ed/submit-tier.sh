@@ -48,7 +48,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     -h|--help) usage; exit 0 ;;
     --status) mode=status ;;
-    --wait) mode=wait ;;
+    --wait) mode="wait" ;;
     --dry-run) mode=dry ;;
     --boxes) [ $# -ge 2 ] || bad "--boxes needs a pattern"; boxes=$2; shift ;;
     [A-Za-z_]*=*) vars+=("$1") ;;
@@ -80,7 +80,7 @@ queue() {
 state() {
   local k=$1 seeds=$2 merge=$3 name
   name=wb:${k#"$root"/}
-  if [ "$seeds" = - ] && [ "$merge" = 0 ]; then echo done; return; fi
+  if [ "$seeds" = - ] && [ "$merge" = 0 ]; then echo "done"; return; fi
   awk -F '|' -v a="$name" -v b="$name:merge" '
     $2 == a || $2 == b { n++; if ($3 == "RUNNING" || $3 == "COMPLETING") r++; else if ($4 ~ /DependencyNeverSatisfied/) f++ }
     END { print (r ? "running" : f ? "failed" : n ? "queued" : "todo") }' "$tmp/queue"
@@ -90,6 +90,7 @@ read -r -a pats <<< "$boxes"
 selected() {
   local n=${1#"$root"/} p
   n=${n%/*}; n=${n##*/}/${1##*/}
+  # shellcheck disable=SC2053 # p is a pattern
   for p in "${pats[@]}"; do [[ $n == $p ]] && { echo "$n"; return 0; }; done
   return 1
 }
@@ -162,6 +163,7 @@ waiting() {
     case $name in wb:*) ;; *) continue ;; esac
     case $reason in *DependencyNeverSatisfied*) continue ;; esac
     k=${name#wb:}; k=${k%:merge}; n=${k%/*}; n=${n##*/}/${k##*/}
+    # shellcheck disable=SC2053 # p is a pattern
     for p in "${pats[@]}"; do [[ $n == $p ]] && return 0; done
   done < "$tmp/queue"
   return 1
