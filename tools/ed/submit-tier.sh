@@ -150,7 +150,7 @@ report() {
     esac
   done < "$tmp/plan"
   [ $total -gt 0 ] || bad "no box matches --boxes '$boxes'"
-  if [ $nd = $total ]; then echo "status: all $total boxes done (${vars[*]}); make paper-data writes the manifest and the figures"
+  if [ $nd = $total ]; then echo "status: all $total boxes done (${vars[*]}); $(case " ${vars[*]} " in *" QUALITY=paper "*) echo "make paper-data writes the manifest and the figures" ;; *) echo "make figures ${vars[*]} draws the figures" ;; esac)"
   else echo "status: $total boxes: $nd done, $nr running, $nq queued, $nf failed, $nt to submit (${vars[*]})"; fi
   all_done=$([ $nd = $total ] && echo 1 || echo 0)
 }
