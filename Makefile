@@ -49,7 +49,7 @@ CPPFLAGS := -Isrc -I$(B)/src -Itests -MMD -MP
 LDFLAGS := $(SANFLAGS)
 LDLIBS := -lgsl -lgslcblas -lm
 GNUPLOT := gnuplot
-PKGS := build-essential libgsl-dev libcmocka-dev noweb gnuplot-nox pandoc
+PKGS := build-essential libgsl-dev libcmocka-dev noweb gnuplot-nox pandoc libmpfr-dev
 
 CHAPTERS := $(sort $(wildcard chapters/*.md))
 # The revision compiled into every program and written into every data header.
@@ -154,6 +154,22 @@ $(B)/tests/%: $(B)/obj/%.o $(B)/obj/wb_test.o $(B)/libwb.a | $(B)/tests
 	$(CC) $(LDFLAGS) $^ $(LDLIBS) -lcmocka -o $@
 
 all: $(PROGRAMS) $(TESTS)
+
+# ---------------------------------------------------------------- multiple precision
+# tests/mpref.c, the MPFR reference of the precision maps (tests only: the
+# programs stay in double), is linked with -lmpfr -lgmp into the cmocka
+# drivers of MPREF_TESTS and into the map writers tests/mpmap_NAME.c, built
+# as $(MPMAP)NAME; a chapter's .mk runs its map writer like a program.
+MPLIBS := -lmpfr -lgmp
+MPMAP := $(B)/mp/mpmap_
+MPREF_TESTS := $(B)/tests/test_mpref
+$(foreach s,tests/mpref.c $(wildcard tests/mpmap_*.c),$(eval $(call compile_rule,$(s))))
+$(patsubst tests/%.c,$(B)/obj/%.o,$(wildcard tests/mpmap_*.c)): $(TANGLED_H)
+$(MPREF_TESTS): $(B)/obj/mpref.o
+$(MPREF_TESTS): LDLIBS += $(MPLIBS)
+$(MPMAP)%: $(B)/obj/mpmap_%.o $(B)/obj/mpref.o $(B)/libwb.a
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) $^ $(LDLIBS) $(MPLIBS) -o $@
 
 -include $(wildcard $(B)/obj/*.d)
 
