@@ -20,6 +20,14 @@ $(DATA)/hcs_%.tsv $(DATA)/gp/hcs_%.gp &: $(HCS) | $(DATA)/gp
 $(DATA)/checks/hcs.tsv: $(HCS) | $(DATA)/checks
 	$(HCS) checks --quality $(QUALITY) --out $@
 
+# The precision map (Section sec:hcs-precision): every output of hcs coefficients
+# against the MPFR reference of tests/mpref.c, a check table and a figure.
+FIGURES += $(FIG)/hcs_precision.png
+CHECKS += $(DATA)/checks/hcs_precision.tsv
+$(DATA)/hcs_precision.tsv $(DATA)/gp/hcs_precision.gp $(DATA)/checks/hcs_precision.tsv &: $(MPMAP)hcs | $(DATA)/gp $(DATA)/checks
+	$(MPMAP)hcs --quality $(QUALITY) --checks $(DATA)/checks/hcs_precision.tsv --out $(DATA)/hcs_precision.tsv \
+	  --gp $(DATA)/gp/hcs_precision.gp --fig $(FIG)/hcs_precision
+
 BENCH += bench-hcs
 .PHONY: bench-hcs
 bench-hcs: $(HCS)
