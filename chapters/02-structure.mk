@@ -21,6 +21,14 @@ $(DATA)/fh_stability.tsv $(DATA)/gp/fh_stability.gp &: $(STRUCTURE) | $(DATA)/gp
 $(DATA)/checks/structure.tsv: $(STRUCTURE) | $(DATA)/checks
 	$(STRUCTURE) checks --quality $(QUALITY) --out $@
 
+# The precision map (Section sec:fh-precision): every entry of S against the MPFR
+# reference of tests/mpref.c, a check table and a figure.
+FIGURES += $(FIG)/fh_precision.png
+CHECKS += $(DATA)/checks/structure_precision.tsv
+$(DATA)/fh_precision.tsv $(DATA)/gp/fh_precision.gp $(DATA)/checks/structure_precision.tsv &: $(MPMAP)structure | $(DATA)/gp $(DATA)/checks
+	$(MPMAP)structure --quality $(QUALITY) --checks $(DATA)/checks/structure_precision.tsv --out $(DATA)/fh_precision.tsv \
+	  --gp $(DATA)/gp/fh_precision.gp --fig $(FIG)/fh_precision
+
 BENCH += bench-structure
 .PHONY: bench-structure
 bench-structure: $(STRUCTURE)
