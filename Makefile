@@ -157,12 +157,13 @@ all: $(PROGRAMS) $(TESTS)
 
 # ---------------------------------------------------------------- multiple precision
 # tests/mpref.c, the MPFR reference of the precision maps (tests only: the
-# programs stay in double), is linked with -lmpfr -lgmp into the cmocka
-# drivers of MPREF_TESTS and into the map writers tests/mpmap_NAME.c, built
-# as $(MPMAP)NAME; a chapter's .mk runs its map writer like a program.
+# programs stay in double), is linked with -lmpfr -lgmp into every cmocka
+# driver tests/test_*.c that includes "mpref.h" (MPREF_TESTS) and into the map
+# writers tests/mpmap_NAME.c, built as $(MPMAP)NAME; a chapter's .mk runs its
+# map writer like a program.
 MPLIBS := -lmpfr -lgmp
 MPMAP := $(B)/mp/mpmap_
-MPREF_TESTS := $(B)/tests/test_mpref
+MPREF_TESTS := $(patsubst tests/%.c,$(B)/tests/%,$(shell grep -l '^\#include "mpref.h"' tests/test_*.c 2>/dev/null))
 $(foreach s,tests/mpref.c $(wildcard tests/mpmap_*.c),$(eval $(call compile_rule,$(s))))
 $(patsubst tests/%.c,$(B)/obj/%.o,$(wildcard tests/mpmap_*.c)): $(TANGLED_H)
 $(MPREF_TESTS): $(B)/obj/mpref.o
