@@ -45,9 +45,16 @@ int main(int argc, char **argv)
     if (!checks) wb_opts_refuse("checks", "is required");
     wb_cmd_need_outputs(out, gp, fig);
 
-    /* alpha: 0.30, 0.32, ..., 0.98, 0.99, 1 - 10^-p (p = 2..15), the doubles just below 1, and 1 */
-    double alphas[80];
+    /* alpha: the smallest positive doubles and a few small values (only k = 0 is
+     * accepted there: below kappa = mu the heat mode grows at every k), 0.30, 0.32,
+     * ..., 0.98, 0.99, 1 - 10^-p (p = 2..15), the doubles just below 1, and 1;
+     * and the printed form's 1/sqrt2 from below (its lambda5 is of order 1/a2) */
+    double alphas[100];
     int na = 0;
+    const double small[] = {4.9406564584124654e-324, 1e-300, 1e-10, 0.01, 0.1, 0.2, 0.25};
+    for (size_t j = 0; j < sizeof small / sizeof small[0]; j++) alphas[na++] = small[j];
+    for (int p = 3; p <= 15; p += 3) alphas[na++] = 0.70710678118654752 - pow(10.0, -p);
+    alphas[na++] = nextafter(0.70710678118654752, 0.0);
     for (int j = 0; j <= 34; j++) alphas[na++] = 0.3 + 0.02 * j;
     alphas[na++] = 0.99;
     for (int p = 2; p <= 15; p++) alphas[na++] = 1.0 - pow(10.0, -p);
