@@ -27,3 +27,11 @@ BENCH += bench-weak
 .PHONY: bench-weak
 bench-weak: $(WEAK)
 	$(WEAK) bench --n 1000000
+
+# The precision map (Section sec:wk-accuracy): every output of weak entries
+# against the MPFR reference of tests/mpref.c, a check table and a figure.
+FIGURES += $(FIG)/wk_precision.png
+CHECKS += $(DATA)/checks/wk_precision.tsv
+$(DATA)/wk_precision.tsv $(DATA)/gp/wk_precision.gp $(DATA)/checks/wk_precision.tsv &: $(MPMAP)weak | $(DATA)/gp $(DATA)/checks
+	$(MPMAP)weak --quality $(QUALITY) --checks $(DATA)/checks/wk_precision.tsv --out $(DATA)/wk_precision.tsv \
+	  --gp $(DATA)/gp/wk_precision.gp --fig $(FIG)/wk_precision
