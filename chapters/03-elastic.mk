@@ -17,3 +17,11 @@ BENCH += bench-elastic
 .PHONY: bench-elastic
 bench-elastic: $(ELASTIC)
 	$(ELASTIC) bench
+
+# The precision map (Section sec:el-accuracy): elastic coefficients and range
+# against the MPFR reference of tests/mpref.c, a check table and a figure.
+FIGURES += $(FIG)/el_precision.png
+CHECKS += $(DATA)/checks/el_precision.tsv
+$(DATA)/el_precision.tsv $(DATA)/gp/el_precision.gp $(DATA)/checks/el_precision.tsv &: $(MPMAP)elastic | $(DATA)/gp $(DATA)/checks
+	$(MPMAP)elastic --quality $(QUALITY) --checks $(DATA)/checks/el_precision.tsv --out $(DATA)/el_precision.tsv \
+	  --gp $(DATA)/gp/el_precision.gp --fig $(FIG)/el_precision
