@@ -25,3 +25,12 @@ BENCH += bench-casimir
 .PHONY: bench-casimir
 bench-casimir: $(CASIMIR)
 	$(CASIMIR) bench
+
+# The precision map (Section sec:cas-accuracy): the force of every method
+# against references of higher precision (tests/mpref.c and long double),
+# a check table and a figure.
+FIGURES += $(FIG)/cas_precision.png
+CHECKS += $(DATA)/checks/cas_precision.tsv
+$(DATA)/cas_precision.tsv $(DATA)/gp/cas_precision.gp $(DATA)/checks/cas_precision.tsv &: $(MPMAP)casimir | $(DATA)/gp $(DATA)/checks
+	$(MPMAP)casimir --quality $(QUALITY) --checks $(DATA)/checks/cas_precision.tsv --out $(DATA)/cas_precision.tsv \
+	  --gp $(DATA)/gp/cas_precision.gp --fig $(FIG)/cas_precision
