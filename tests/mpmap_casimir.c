@@ -212,10 +212,10 @@ int main(int argc, char **argv)
         fprintf(wb_gp_body(g),
                 "set title \"casimir against references of higher precision: error relative to the scale of the terms\"\n"
                 "set logscale y\nset format y '10^{%%L}'\nset yrange [1e-19:1e-10]\nset ylabel 'error / scale'\nset xlabel '1 - {/Symbol a}  (0 plotted at 10^{-8})'\n"
-                "set logscale x\nset format x '10^{%%L}'\nset xrange [3e-9:1]\nset key bottom left font ',8'\n"
+                "set logscale x\nset format x '10^{%%L}'\nset xrange [3e-9:1]\nset key top left font ',8'\n"
                 "set arrow 1 from graph 0, first %g to graph 1, first %g nohead lt 8 dt 2\nset label 1 'guaranteed: %g' at graph 0.6, first %g offset 0,0.7 font ',8'\n"
-                "x(a) = a < 1 ? 1 - a : 1e-8\n"
-                "plot for [m=0:5] '%s' u (x($3) * (1 + 0.04 * m)):($1 == m ? $7 : 1/0) w p pt (m + 4) ps 0.7 lt (m + 1) t word('sum-weak sum-exact sum-white convective images closed', m + 1)\n",
+                "om(a) = a < 1 ? 1 - a : 1e-8\n"
+                "plot for [m=0:5] '%s' u (om($3) * (1 + 0.04 * m)):($1 == m ? $7 : 1/0) w p pt (m + 4) ps 0.7 lt (m + 1) t word('sum-weak sum-exact sum-white convective images closed', m + 1)\n",
                 CAS_ACCURACY, CAS_ACCURACY, CAS_ACCURACY, CAS_ACCURACY, out);
     }
     return wb_cmd_commit(f, g);
