@@ -117,6 +117,7 @@ static int write_all(int fd, const char *p, size_t n)
 
 int wb_stage_ex(const char *path, const char *buf, size_t len, char *why, size_t wlen)
 {
+    if (wb_output_kind(path, why, wlen)) return -1;  /* a link, FIFO or device made since the options were read */
     int slot = -1;
     for (int i = 0; i < WB_MAX_STAGED && slot < 0; i++) if (!staged[i].tmp && !staged[i].path) slot = i;
     size_t plen = strlen(path);

@@ -79,6 +79,37 @@ void wb_opts_refuse_unused(const wb_opt *o, int used, const char *why, ...)
 #endif
     ;
 
+/* wb_opt.given of an option a program set from a saved run (ed --resume):
+ * its provenance line says "(the saved run's)", not "(default)". */
+#define WB_OPT_SAVED 2
+
+/* The current value of option o as its provenance line shows it: the
+ * shortest exact number, the name of a choice ("cooling", not 1). */
+void wb_opt_format(const wb_opt *o, char *buf, size_t len);
+
+/* Whether x may be the value of option o (REAL, INT: finite, in range, an
+ * integer for INT; CHOICE: an index of a choice), as read from a file the
+ * program wrote (a checkpoint).  0, or -1 with one sentence in why. */
+int wb_opt_check_number(const wb_opt *o, double x, char *why, size_t len);
+
+/* An output path that cannot take a file written whole (to a temporary
+ * renamed over it): a symbolic link (the rename would replace the link, not
+ * its target), a FIFO, a device or a socket (/dev/full would never report its
+ * ENOSPC).  All are refused, by the option parser before the run and by
+ * wb_stage when the file is written.  0 (a regular file, a directory, or
+ * nothing there yet), or -1 with one sentence in why. */
+int wb_output_kind(const char *path, char *why, size_t len);
+
+/* Whether two paths name one file: the same string, the same existing file
+ * (device and inode), or, for a file not there yet, the same name in the
+ * same directory. */
+int wb_same_file(const char *a, const char *b);
+
+/* The name of the first given OUTPUT option of opts[0 .. n), other
+ * than self, that names the same file as path (wb_same_file); NULL if none.
+ * wb_opts_parse_or_exit refuses two outputs in one file with it. */
+const char *wb_same_output(const char *path, const wb_opt *opts, size_t n, const wb_opt *self);
+
 /* Write "--name value" for each option (the given ones and the defaults) as
  * provenance lines "# param: --name = value" on out. */
 void wb_opts_write_params(FILE *out, const wb_opt *opts, size_t n);
@@ -88,6 +119,12 @@ const char *wb_run_program(void);  /* "hcs coefficients", or "unknown" */
 const char *wb_run_quality(void);  /* value of --quality: "quick" or "paper" */
 double wb_run_seconds(void);       /* wall seconds since parsing started */
 void wb_run_write_provenance(FILE *out); /* program, revision, quality, command, params, seed */
+/* One more provenance line after "# command:" (a resumed run: the command
+ * that began it); NULL: none.  The text is copied. */
+void wb_run_note(const char *note);
+/* The command line of the run, words joined by blanks, into buf (cut to
+ * len); the length it needs. */
+size_t wb_run_command(char *buf, size_t len);
 
 /* The git revision the programs were built from ("unknown" outside git). */
 extern const char wb_revision[];
