@@ -53,11 +53,10 @@ PKGS := build-essential libgsl-dev libcmocka-dev noweb gnuplot-nox pandoc
 
 CHAPTERS := $(sort $(wildcard chapters/*.md))
 # The revision compiled into every program and written into every data header.
-# "-dirty" means the sources differ from that commit; the outputs the paper tier
-# commits (data/paper, figures/paper, paper.md) do not count, or regenerating them
-# would mark the next run dirty.
-REV := $(shell r=$$(git rev-parse --short HEAD 2>/dev/null) || r=unknown; \
-  git status --porcelain --untracked-files=no -- . ":!data/paper" ":!figures/paper" ":!paper.md" 2>/dev/null | grep -q . && r=$$r-dirty; echo $$r)
+# "COMMIT+HASH-dirty" means the sources differ from that commit, HASH naming the
+# difference (src/revision.sh); the outputs the paper tier commits (data/paper,
+# figures/paper, paper.md) do not count, or regenerating them would mark the next run dirty.
+REV := $(shell sh src/revision.sh)
 
 .PHONY: all figures check report chapters bench deps clean lint FORCE
 all:

@@ -137,12 +137,18 @@ int wb_ckpt_read(const char *path, const char *kind, unsigned long layout, size_
                  unsigned char **file, size_t *off, size_t *len, char *why, size_t wlen)
 {
     *file = NULL;
-    int fd = open(path, O_RDONLY);
+    int fd = open(path, O_RDONLY | O_NONBLOCK);  /* a FIFO must not block the open (issue 29: ed --resume FIFO hung) */
     if (fd < 0) { snprintf(why, wlen, "cannot be read: %s", strerror(errno)); return -1; }
     struct stat st;
     if (fstat(fd, &st) != 0) { snprintf(why, wlen, "cannot be read: %s", strerror(errno)); close(fd); return -1; }
     if (S_ISDIR(st.st_mode)) { snprintf(why, wlen, "is a directory"); close(fd); return -1; }
-    if (!S_ISREG(st.st_mode)) { snprintf(why, wlen, "is not a regular file"); close(fd); return -1; }
+    if (!S_ISREG(st.st_mode)) {
+        snprintf(why, wlen, "is not a regular file (%s): a checkpoint is a file ed wrote", S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device" : "a socket or the like");
+        close(fd);
+        return -1;
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl >= 0) fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
     if ((unsigned long long)st.st_size > max_bytes) {
         snprintf(why, wlen, "is too large for a checkpoint (%lld bytes, at most %zu)", (long long)st.st_size, max_bytes);
         close(fd);

@@ -16,7 +16,18 @@ for f in "$tmp"/r/data/paper/checks/*.tsv "$tmp"/r/figures/paper/*.png; do [ -f 
 echo x > "$tmp/r/untracked-file"
 is "regenerated paper outputs and untracked files are not dirty" "$(rev)" "$head"
 echo "<!-- x -->" >> "$tmp/r/chapters/06a-ed-model.md"
-is "a changed chapter is dirty" "$(rev)" "$head-dirty"
+r1=$(rev)
+check $(echo "$r1" | grep -qx "$head+[0-9a-f]\{8\}-dirty" && echo 0 || echo 1) "a changed chapter is dirty, with the hash of its change: $r1"
+# Two builds with other uncommitted changes are two builds (issue 29: a
+# checkpoint of one was resumed by the other); the same change, the same build.
+echo "<!-- y -->" >> "$tmp/r/chapters/06a-ed-model.md"
+r2=$(rev)
+check $([ "$r2" != "$r1" ] && echo "$r2" | grep -q -- "-dirty$" && echo 0 || echo 1) "another uncommitted change is another build: $r2, not $r1"
+sed -i '$d' "$tmp/r/chapters/06a-ed-model.md"
+is "the first change again is the first build" "$(rev)" "$r1"
+printf '/* x */\n' > "$tmp/r/src/wb_untracked.c"
+r3=$(rev)
+check $([ "$r3" != "$r1" ] && echo 0 || echo 1) "a new untracked source file under src/ changes the build: $r3"
 
 printf '# revision: abc1234\n# quality: paper\nx.a\tl\td\t1\t1\t0\tPASS\n' > "$tmp/a.tsv"
 printf '# revision: def5678-dirty\n# quality: paper\nx.b\tl\td\t1\t1\t0\tPASS\n' > "$tmp/b.tsv"
