@@ -8,4 +8,4 @@
 PKGS += zlib1g-dev
 LDLIBS += -lz
 
-CHECK_TAP += tests/test-checkpoint.sh tests/test-resume-modes.sh tests/test-hostile.sh tests/test-signals.sh tests/test-writes.sh tests/test-fuzz-regress.sh
+CHECK_TAP += tests/test-checkpoint.sh tests/test-resume-modes.sh tests/test-hostile.sh tests/test-merge.sh tests/test-signals.sh tests/test-writes.sh tests/test-fuzz-regress.sh
