@@ -152,3 +152,13 @@ refused "--collisions-per-particle 1 (one sample: every error inf)" "an error ne
 # shellcheck disable=SC2086
 "$ed" $small > out 2>&1
 check $(awk -F '\t' '$2 !~ /^-?[0-9]/ { bad = 1 } END { exit bad }' out && echo 0 || echo 1) "a run that answers prints only finite numbers"
+
+# --- the memory a run needs, estimated before it allocates (issue 29) --------------
+if command -v prlimit > /dev/null; then
+  refused "a box of 6.4 million disks under a 1 GB address-space limit" "L1: the run would need about 2.[0-9]* GB of memory (N = 6400000 particles" \
+    prlimit --as=1000000000 "$ed" --L1 400 --L2 400
+  refused "a run whose samples would not fit (1e9 collisions per particle)" "collisions-per-particle: the run would need about" \
+    prlimit --as=1000000000 "$ed" --L1 10 --L2 10 --collisions-per-particle 1e9
+else
+  skip "prlimit (util-linux) is not installed"
+fi
