@@ -1,7 +1,7 @@
 # mk/fuzz.mk -- coverage-guided fuzzing of every parser of outside input
 # (issue 21).  Included by the Makefile.
 #
-#   make fuzz [FUZZ_SECONDS=180] [FUZZ_TARGETS="opts summary ckpt table"]
+#   make fuzz [FUZZ_SECONDS=180] [FUZZ_TARGETS="opts summary ckpt table repro"]
 #       builds each harness of tests/fuzz/ with clang -fsanitize=fuzzer,
 #       address,undefined (installing clang and libclang-rt-14-dev first, as
 #       make deps does; they are not in PKGS), runs it for FUZZ_SECONDS on
@@ -17,8 +17,10 @@
 #
 # The harnesses: opts (wb_opts_parse with ed's run-option table and a table
 # of every option kind), summary (ed merge's readers of summaries and of
-# --modes files, and wb_summary_read), ckpt (the checkpoint envelope, then
-# ed_sim_load), table (wb_table_read, repro's reader of ed --modes files).
+# --modes files, and the strict wb_summary_parse), ckpt (the checkpoint
+# envelope, then ed_sim_load), table (wb_table_read, repro's reader of ed
+# --modes files), repro (repro's validation of a folder of summaries and of a
+# modes table: repro_main.c's load checks, issue 29).
 # The report's check-table reader is shell (src/report.sh, awk), not C: it
 # has no harness.
 
@@ -26,7 +28,7 @@ FUZZ_SECONDS ?= 180
 FUZZ_TIMEOUT ?= 10
 FUZZ_MALLOC_MB ?= 256
 FUZZ_RSS_MB ?= 1024
-FUZZ_TARGETS ?= opts summary ckpt table
+FUZZ_TARGETS ?= opts summary ckpt table repro
 FUZZ_PKGS := clang libclang-rt-14-dev
 FUZZ_CC := clang
 FUZZ_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
@@ -34,7 +36,7 @@ FUZZ_CFLAGS := -std=c11 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address
 FUZZ_CFLAGS += '-DCMPLX(x,y)=__builtin_complex((double)(x),(double)(y))'
 FUZZ_LIBSRC := $(MODULE_SRC) $(B)/gen/wb_revision.c
 FUZZ_DIR := $(B)/fuzz
-FUZZ_REPLAY := $(addprefix $(FUZZ_DIR)/replay-,opts summary ckpt table)
+FUZZ_REPLAY := $(addprefix $(FUZZ_DIR)/replay-,opts summary ckpt table repro)
 
 .PHONY: fuzz fuzz-deps
 fuzz-deps:

@@ -10,7 +10,7 @@ set -u
 . "$(dirname "$0")/lib.sh"
 dir=${WB_FUZZ:-$(dirname "$WB_BIN")/fuzz}
 wb_tmpdir
-for target in opts summary ckpt table; do
+for target in opts summary ckpt table repro; do
   prog=$dir/replay-$target
   if [ ! -x "$prog" ]; then nok "$target: $prog is not built (make check builds it)"; continue; fi
   dirs=""

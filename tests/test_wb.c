@@ -114,6 +114,33 @@ static void test_opts__bad_input__one_clear_line(void **state)
     expect_error("hcs: --dest: the value is empty", "--dest", "");
 }
 
+/* Issue 29: the word of an unknown short option is named (with the
+ * double-dash hint), a repeated option is refused, 1e9 is an integer, an
+ * integer range is printed as integers, an output that is a device or a
+ * link is refused, and "coloured" is "colored". */
+static void test_opts__issue29__messages_and_refusals(void **state)
+{
+    (void)state;
+    char err[256];
+    expect_error("hcs: -alpha: unknown option (options take two dashes: --alpha)", "-alpha", "0.8");
+    assert_int_equal(parse(err, "--alpha", "0.7", "--alpha", "0.8", NULL), WB_OPTS_ERROR);
+    assert_string_equal(err, "hcs: --alpha: given twice (the second time as '0.8'); give it once");
+    expect_error("hcs: --quiet: given twice (the second time as ''); give it once", "--quiet", "--quiet");
+    expect_error("hcs: --d: '3.5e0' is not an integer (valid [2, 3])", "--d", "3.5e0");
+    expect_error("hcs: --d: 3e1 is outside [2, 3]", "--d", "3e1");
+    expect_error("hcs: --dest: '/dev/null': is a character device: the workbench writes a file whole, to a temporary renamed over it, which would replace it (give a path that is a regular file or does not exist yet)",
+                 "--dest", "/dev/null");
+    assert_int_equal(parse(err, "--d", "3e0", NULL), WB_OPTS_OK);
+    assert_int_equal(d, 3);
+    assert_int_equal(parse(err, "--noise", "coloured", NULL), WB_OPTS_OK);
+    assert_int_equal(noise, 0);
+    assert_int_equal(parse(err, "--noise", "colored", NULL), WB_OPTS_OK);
+    assert_int_equal(noise, 0);
+    expect_error("hcs: --noise: 'colouredx' is not one of colored, white", "--noise", "colouredx");
+    assert_int_equal(wb_same_file("a/../x.tsv", "x.tsv"), 0);   /* a/ does not exist: not provably one file */
+    assert_int_equal(wb_same_file("./x.tsv", "x.tsv"), 1);
+}
+
 /* A file to write is accepted where it can be written; a file to read
  * (WB_OPT_PATH) is not checked by the parser. */
 static void test_opts__output__accepted_in_a_writable_directory(void **state)
@@ -306,6 +333,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_opts__valid_values__are_converted),
         cmocka_unit_test(test_opts__defaults__are_kept_when_not_given),
+        cmocka_unit_test(test_opts__issue29__messages_and_refusals),
         cmocka_unit_test(test_opts__bad_input__one_clear_line),
         cmocka_unit_test(test_opts__output__accepted_in_a_writable_directory),
         cmocka_unit_test(test_opts__help_and_version__are_recognised),

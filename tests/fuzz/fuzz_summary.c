@@ -4,7 +4,9 @@
  * structure-factor reader and, for summaries, wb_summary_read) and
  * wb_summary_read alone (repro's reader, src/wb_summary.c).  Input: up to four files separated by form
  * feeds ('\f'); each is written to a temporary file, then merged, and the
- * first is read by wb_summary_read.  Support code: explains no physics. */
+ * first is read by wb_summary_parse (an accepted summary holds only finite
+ * values, names of letters, digits and _, errors >= 0; a refusal is one line
+ * naming the file).  Support code: explains no physics. */
 #define main ed_program_main
 #include "ed_main.c"
 #undef main
@@ -55,9 +57,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     argv[nf + 1] = NULL;
     cmd_merge(nf + 1, argv);
     static wb_summary s;
-    if (wb_summary_read(path[0], &s) == 0) {
+    char why[1400] = "";
+    if (wb_summary_parse(path[0], &s, why, sizeof why) == 0) {
         if (s.n == 0 || s.n > WB_SUMMARY_MAX) abort();
+        for (size_t q = 0; q < s.n; q++) {          /* what the strict reader accepts (issue 29) */
+            size_t l = strlen(s.name[q]);
+            if (!isfinite(s.value[q]) || l == 0 || strspn(s.name[q], "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != l) abort();
+            if (l > 4 && !strcmp(s.name[q] + l - 4, "_err") && s.value[q] < 0.0) abort();
+        }
         (void)wb_summary_get(&s, "s");
+    } else if (!why[0] || strchr(why, '\n') || strncmp(why, path[0], strlen(path[0]))) {
+        abort();                                     /* one line, starting with the file's name */
     }
     for (int k = 0; k < nf; k++) remove(path[k]);
     return 0;
