@@ -11,6 +11,9 @@
 #   skip REASON               "ok N # SKIP REASON"
 #   wb_tmpdir                 $tmp: a new folder, removed at exit (after the
 #                             script's own on_exit, if it defines one)
+#   refuses WHAT PATTERN CMD... one TAP line: ok when CMD exits 2 with nothing on
+#                             stdout and one line on stderr holding PATTERN (grep);
+#                             its stdout and stderr are left in ./out and ./err
 #   values FILE               the name<TAB>value lines of an ed summary, without
 #                             the ones that measure time
 #   scratch_clone [OPTION...] $r: a git clone (git clone OPTION...) of this checkout
@@ -29,6 +32,13 @@ skip()  { t=$((t + 1)); echo "ok $t # SKIP $*"; }
 wb_tmpdir() {
   tmp=$(mktemp -d)
   trap 'if command -v on_exit > /dev/null; then on_exit; fi; rm -rf "$tmp"' EXIT
+}
+
+refuses() {
+  _what=$1 _pat=$2
+  shift 2
+  "$@" > out 2> err; _rc=$?
+  check $([ $_rc = 2 ] && [ ! -s out ] && [ "$(wc -l < err)" = 1 ] && grep -q -- "$_pat" err && echo 0 || echo 1) "$_what: exit $_rc, $(head -c 300 err)"
 }
 
 values() { awk -F '\t' '!/^#/ && $1 !~ /^(cpu_seconds|collisions_per_second|ns_per_collision|peak_rss_kb)$/' "$1"; }

@@ -20,13 +20,6 @@ ed=$WB_BIN/ed
 wb_tmpdir
 cd "$tmp" || exit 1
 ms() { echo $(( $(date +%s%N) / 1000000 )); }
-# refused WHAT PATTERN COMMAND...: exit 2, one line on stderr holding PATTERN, nothing on stdout
-refused() {
-  local what=$1 pat=$2 rc
-  shift 2
-  "$@" > out 2> err; rc=$?
-  check $([ $rc = 2 ] && [ ! -s out ] && [ "$(wc -l < err)" = 1 ] && grep -q -- "$pat" err && echo 0 || echo 1) "$what: exit $rc, $(head -c 300 err)"
-}
 small="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 200 --transient 10 --seed 3 --quiet"
 long="--d 2 --alpha 0.85 --density 0.025 --L1 4 --L2 2 --collisions-per-particle 8000 --seed 11 --quiet"
 
@@ -34,27 +27,27 @@ long="--d 2 --alpha 0.85 --density 0.025 --L1 4 --L2 2 --collisions-per-particle
 echo keep > target.tsv; ln -s target.tsv link.tsv; mkfifo fifo
 for o in out series modes checkpoint; do
   # shellcheck disable=SC2086
-  refused "ed --$o to a symbolic link" "is a symbolic link" "$ed" $small --$o link.tsv
+  refuses "ed --$o to a symbolic link" "is a symbolic link" "$ed" $small --$o link.tsv
 done
 [ "$(cat target.tsv)" = keep ] && [ -L link.tsv ] && ok "... the link and its target are untouched" || nok "the link or its target changed"
 # shellcheck disable=SC2086
-refused "ed --out /dev/full (a device that would hide ENOSPC)" "is a character device" "$ed" $small --out /dev/full
+refuses "ed --out /dev/full (a device that would hide ENOSPC)" "is a character device" "$ed" $small --out /dev/full
 # shellcheck disable=SC2086
-refused "ed --series to a FIFO" "is a FIFO" timeout 20 "$ed" $small --series fifo
-refused "hcs scan --out to a symbolic link" "is a symbolic link" "$WB_BIN/hcs" scan --d 2 --n 10 --out link.tsv
-refused "hcs scan --out /dev/full" "is a character device" "$WB_BIN/hcs" scan --d 2 --n 10 --out /dev/full
+refuses "ed --series to a FIFO" "is a FIFO" timeout 20 "$ed" $small --series fifo
+refuses "hcs scan --out to a symbolic link" "is a symbolic link" "$WB_BIN/hcs" scan --d 2 --n 10 --out link.tsv
+refuses "hcs scan --out /dev/full" "is a character device" "$WB_BIN/hcs" scan --d 2 --n 10 --out /dev/full
 
 # --- item 3: one file for two outputs ----------------------------------------
 for o in checkpoint series modes; do
   # shellcheck disable=SC2086
-  refused "ed --out x --$o x" "is also the --out file" "$ed" $small --out x.tsv --$o x.tsv
+  refuses "ed --out x --$o x" "is also the --out file" "$ed" $small --out x.tsv --$o x.tsv
 done
 mkdir -p sub
 # shellcheck disable=SC2086
-refused "ed --out x --series ./sub/../x (one file, two names)" "is also the --out file" "$ed" $small --out x.tsv --series ./sub/../x.tsv
+refuses "ed --out x --series ./sub/../x (one file, two names)" "is also the --out file" "$ed" $small --out x.tsv --series ./sub/../x.tsv
 # shellcheck disable=SC2086
 "$ed" $small --checkpoint ck --every 0 > /dev/null 2>&1
-refused "ed --resume ck --out ck (the results over the checkpoint)" "is the --resume checkpoint" "$ed" --resume ck --out ck
+refuses "ed --resume ck --out ck (the results over the checkpoint)" "is the --resume checkpoint" "$ed" --resume ck --out ck
 [ ! -e x.tsv ] && ok "... nothing was written" || nok "x.tsv was written"
 
 # --- item 7: the provenance of a resumed run ------------------------------------
@@ -80,7 +73,7 @@ fi
 
 # --- item 9: --resume of a FIFO -----------------------------------------------
 t0=$(ms)
-refused "ed --resume FIFO" "not a regular file (a FIFO)" timeout 10 "$ed" --resume fifo
+refuses "ed --resume FIFO" "not a regular file (a FIFO)" timeout 10 "$ed" --resume fifo
 check $([ $(( $(ms) - t0 )) -lt 5000 ] && echo 0 || echo 1) "... at once, not after the 10 s timeout"
 
 # --- item 10: a forged checkpoint with a correct crc ------------------------------
@@ -96,15 +89,15 @@ forge() {
 }
 # the run options are 14 doubles (ed_main.c's table order), then the CPU time
 forge 72 0000000000001440    # --representation = 5.0: no such choice
-refused "a forged checkpoint with --representation 5 (correct crc)" "not a choice of --representation" "$ed" --resume forged
+refuses "a forged checkpoint with --representation 5 (correct crc)" "not a choice of --representation" "$ed" --resume forged
 forge 0 0000000000000840     # --d = 3 on a 2D state
-refused "a forged checkpoint with d = 3 on a 2D state" "do not describe its state" "$ed" --resume forged
+refuses "a forged checkpoint with d = 3 on a 2D state" "do not describe its state" "$ed" --resume forged
 forge 8 cdccccccccccec3f     # --alpha = 0.9 against the state's 0.85
-refused "a forged checkpoint with --alpha 0.9 on a state of 0.85" "do not describe its state (the value of the state is not the saved options' alpha)" "$ed" --resume forged
+refuses "a forged checkpoint with --alpha 0.9 on a state of 0.85" "do not describe its state (the value of the state is not the saved options' alpha)" "$ed" --resume forged
 forge 8 000000000000f87f     # --alpha = NaN
-refused "a forged checkpoint with --alpha NaN" "is outside" "$ed" --resume forged
+refuses "a forged checkpoint with --alpha NaN" "is outside" "$ed" --resume forged
 forge 112 000000000000f87f   # the CPU time NaN
-refused "a forged checkpoint with a NaN CPU time" "CPU time" "$ed" --resume forged
+refuses "a forged checkpoint with a NaN CPU time" "CPU time" "$ed" --resume forged
 forge 0 0000000000000040; cmp -s forged ck && ok "... the forger rebuilds the intact checkpoint byte for byte" || nok "the forger does not rebuild the checkpoint"
 
 # --- item 11: SIGHUP ------------------------------------------------------------
@@ -119,7 +112,7 @@ check $([ $rc = 129 ] && grep -q "interrupted by SIGHUP; the run is saved in ck2
 "$ed" $long --checkpoint shared.ck --every 0 > /dev/null 2>&1 &
 pid=$!; sleep 0.5
 # shellcheck disable=SC2086
-refused "a second run with the --checkpoint of a running one" "shared.ck is in use: another run writes it" "$ed" $long --checkpoint shared.ck
+refuses "a second run with the --checkpoint of a running one" "shared.ck is in use: another run writes it" "$ed" $long --checkpoint shared.ck
 kill -9 $pid; wait $pid 2> /dev/null
 : > shared.ck.tmp.AbC123     # what a kill -9 in the middle of a write leaves
 # shellcheck disable=SC2086
@@ -128,15 +121,15 @@ check $([ $rc = 0 ] && ! ls shared.ck.tmp.* > /dev/null 2>&1 && [ ! -e shared.ck
   "after kill -9 the next run takes the checkpoint (the lock went with the process), removes the stale temporary and its lock file (rc $rc: $(ls | tr "\n" " "))"
 
 # --- item 14: option messages ------------------------------------------------------
-refused "ed -alpha 0.8 (one dash)" "ed: -alpha: unknown option (options take two dashes: --alpha)" "$ed" -alpha 0.8
-refused "an option given twice" "ed: --alpha: given twice" "$ed" --alpha 0.8 --alpha 0.9
+refuses "ed -alpha 0.8 (one dash)" "ed: -alpha: unknown option (options take two dashes: --alpha)" "$ed" -alpha 0.8
+refuses "an option given twice" "ed: --alpha: given twice" "$ed" --alpha 0.8 --alpha 0.9
 # shellcheck disable=SC2086
 "$ed" $small --wall-every 1e9 > out 2> err
 check $([ $? = 0 ] && [ -s out ] && echo 0 || echo 1) "--wall-every 1e9 is the integer 1000000000 ($(head -c 200 err))"
-refused "--wall-every 2.5" "'2.5' is not an integer (valid \[1, 1000000000\])" "$ed" --wall-every 2.5
-refused "a saved choice differs: named, not numbered" "cooling differs from steady" "$ed" --resume ck --representation cooling
+refuses "--wall-every 2.5" "'2.5' is not an integer (valid \[1, 1000000000\])" "$ed" --wall-every 2.5
+refuses "a saved choice differs: named, not numbered" "cooling differs from steady" "$ed" --resume ck --representation cooling
 long_path=$(printf 'd%.0s' $(seq 1 4400))
-refused "a 4400-character output path: the reason shows" "does not exist" "$ed" --out "$long_path/x"
+refuses "a 4400-character output path: the reason shows" "does not exist" "$ed" --out "$long_path/x"
 "$WB_BIN/structure" --d 2 --alpha 0.9 --k 1 --noise coloured > a.txt 2> err && "$WB_BIN/structure" --d 2 --alpha 0.9 --k 1 --noise colored > b.txt 2>> err && cmp -s a.txt b.txt
 check $? "structure --noise takes coloured and colored alike ($(head -c 200 err))"
 c="--d 2 --alpha 0.9 --L1 4 --L2 4 --correlation exact --flux convective"
@@ -147,17 +140,17 @@ c="--d 2 --alpha 0.9 --L1 4 --L2 4 --correlation exact --flux convective"
 check $([ $rc1 = 0 ] && [ $rc2 = 0 ] && [ -s a.txt ] && cmp -s a.txt b.txt && echo 0 || echo 1) "casimir --transverse takes colored and coloured alike ($rc1 $rc2: $(head -c 200 err))"
 
 # --- issue 30 item 5: no NaN or inf as an answer ---------------------------------
-refused "--collisions-per-particle 0 (no measurement: every estimate NaN)" "collisions-per-particle: 0 is outside (0, " "$ed" --L1 4 --L2 2 --collisions-per-particle 0
-refused "--collisions-per-particle 1 (one sample: every error inf)" "an error needs at least 2" "$ed" --L1 4 --L2 2 --collisions-per-particle 1
+refuses "--collisions-per-particle 0 (no measurement: every estimate NaN)" "collisions-per-particle: 0 is outside (0, " "$ed" --L1 4 --L2 2 --collisions-per-particle 0
+refuses "--collisions-per-particle 1 (one sample: every error inf)" "an error needs at least 2" "$ed" --L1 4 --L2 2 --collisions-per-particle 1
 # shellcheck disable=SC2086
 "$ed" $small > out 2>&1
 check $(awk -F '\t' '$2 !~ /^-?[0-9]/ { bad = 1 } END { exit bad }' out && echo 0 || echo 1) "a run that answers prints only finite numbers"
 
 # --- the memory a run needs, estimated before it allocates (issue 29) --------------
 if command -v prlimit > /dev/null; then
-  refused "a box of 6.4 million disks under a 1 GB address-space limit" "L1: the run would need about 2.[0-9]* GB of memory (N = 6400000 particles" \
+  refuses "a box of 6.4 million disks under a 1 GB address-space limit" "L1: the run would need about 2.[0-9]* GB of memory (N = 6400000 particles" \
     prlimit --as=1000000000 "$ed" --L1 400 --L2 400
-  refused "a run whose samples would not fit (1e9 collisions per particle)" "collisions-per-particle: the run would need about" \
+  refuses "a run whose samples would not fit (1e9 collisions per particle)" "collisions-per-particle: the run would need about" \
     prlimit --as=1000000000 "$ed" --L1 10 --L2 10 --collisions-per-particle 1e9
 else
   skip "prlimit (util-linux) is not installed"

@@ -18,13 +18,6 @@ ed=$WB_BIN/ed
 repro=$WB_BIN/repro
 wb_tmpdir
 cd "$tmp" || exit 1
-# refused WHAT PATTERN COMMAND...: exit 2, one line on stderr holding PATTERN, nothing on stdout
-refused() {
-  local what=$1 pat=$2 rc
-  shift 2
-  "$@" > out 2> err; rc=$?
-  check $([ $rc = 2 ] && [ ! -s out ] && [ "$(wc -l < err)" = 1 ] && grep -q -- "$pat" err && echo 0 || echo 1) "$what: exit $rc, $(head -c 300 err)"
-}
 run="--d 2 --alpha 0.85 --density 0.025 --L1 2 --L2 1 --collisions-per-particle 200 --transient 10 --quiet"
 for s in 1 2; do
   # shellcheck disable=SC2086
@@ -37,52 +30,52 @@ done
 damage() { sed "$2" s2.tsv > "$1"; }
 line_of() { grep -n "^$1	" s2.tsv | cut -d: -f1; }
 damage nan.tsv 's/^f1	.*/f1	nan/'
-refused "f1 nan" "nan.tsv:$(line_of f1): f1 = nan is not a finite number" "$ed" merge s1.tsv nan.tsv
+refuses "f1 nan" "nan.tsv:$(line_of f1): f1 = nan is not a finite number" "$ed" merge s1.tsv nan.tsv
 damage inf.tsv 's/^f2	.*/f2	inf/'
-refused "f2 inf" "inf.tsv:$(line_of f2): f2 = inf is not a finite number" "$ed" merge s1.tsv inf.tsv
+refuses "f2 inf" "inf.tsv:$(line_of f2): f2 = inf is not a finite number" "$ed" merge s1.tsv inf.tsv
 damage huge.tsv 's/^a2	.*/a2	1e999/'
-refused "a2 1e999" "huge.tsv:$(line_of a2): a2 = 1e999 is out of the range" "$ed" merge s1.tsv huge.tsv
+refuses "a2 1e999" "huge.tsv:$(line_of a2): a2 = 1e999 is out of the range" "$ed" merge s1.tsv huge.tsv
 damage negcount.tsv 's/^collisions	.*/collisions	-5/'
-refused "collisions -5" "negcount.tsv:$(line_of collisions): collisions = -5 is not a positive integer" "$ed" merge s1.tsv negcount.tsv
+refuses "collisions -5" "negcount.tsv:$(line_of collisions): collisions = -5 is not a positive integer" "$ed" merge s1.tsv negcount.tsv
 damage fraccount.tsv 's/^samples	.*/samples	12.5/'
-refused "samples 12.5" "samples = 12.5 is not a positive integer" "$ed" merge s1.tsv fraccount.tsv
+refuses "samples 12.5" "samples = 12.5 is not a positive integer" "$ed" merge s1.tsv fraccount.tsv
 damage negerr.tsv 's/^f1_err	.*/f1_err	-1/'
-refused "f1_err -1" "negerr.tsv:$(line_of f1_err): f1_err = -1 is negative" "$ed" merge s1.tsv negerr.tsv
+refuses "f1_err -1" "negerr.tsv:$(line_of f1_err): f1_err = -1 is negative" "$ed" merge s1.tsv negerr.tsv
 damage extra.tsv 's/^f1	\(.*\)/f1	\1	7/'
-refused "an extra column" "extra.tsv:$(line_of f1): f1: more than one value" "$ed" merge s1.tsv extra.tsv
+refuses "an extra column" "extra.tsv:$(line_of f1): f1: more than one value" "$ed" merge s1.tsv extra.tsv
 damage trailing.tsv 's/^f1	\(.*\)/f1	\1	/'
-refused "a trailing tab" "trailing.tsv:$(line_of f1): f1: more than one value" "$ed" merge s1.tsv trailing.tsv
+refuses "a trailing tab" "trailing.tsv:$(line_of f1): f1: more than one value" "$ed" merge s1.tsv trailing.tsv
 damage twice.tsv "$(line_of f1)p"
-refused "a name twice" "twice.tsv:$(( $(line_of f1) + 1 )): f1 appears twice" "$ed" merge s1.tsv twice.tsv
+refuses "a name twice" "twice.tsv:$(( $(line_of f1) + 1 )): f1 appears twice" "$ed" merge s1.tsv twice.tsv
 damage plateau.tsv 's/^plateau	.*/plateau	0.5/'
-refused "plateau 0.5" "plateau = 0.5 is not 0 or 1" "$ed" merge s1.tsv plateau.tsv
+refuses "plateau 0.5" "plateau = 0.5 is not 0 or 1" "$ed" merge s1.tsv plateau.tsv
 head -c $(( $(stat -c %s s2.tsv) - 7 )) s2.tsv > half.tsv   # in the middle of the last line
-refused "a summary cut in the middle of a line" "half.tsv:[0-9]*: the last line has no end" "$ed" merge s1.tsv half.tsv
+refuses "a summary cut in the middle of a line" "half.tsv:[0-9]*: the last line has no end" "$ed" merge s1.tsv half.tsv
 : > empty.tsv
-refused "an empty file" "empty.tsv: is empty" "$ed" merge s1.tsv empty.tsv
+refuses "an empty file" "empty.tsv: is empty" "$ed" merge s1.tsv empty.tsv
 damage paper.tsv 's/^# quality: quick/# quality: paper/'
-refused "quick with paper" "s1.tsv is of the quick tier, paper.tsv of the paper tier" "$ed" merge s1.tsv paper.tsv
+refuses "quick with paper" "s1.tsv is of the quick tier, paper.tsv of the paper tier" "$ed" merge s1.tsv paper.tsv
 damage alpha.tsv 's/^# param: --transient = 10$/# param: --transient = 20/'
-refused "another --transient in the header" "differ in --transient (10 and 20)" "$ed" merge s1.tsv alpha.tsv
+refuses "another --transient in the header" "differ in --transient (10 and 20)" "$ed" merge s1.tsv alpha.tsv
 # shellcheck disable=SC2086
 "$ed" $run --seed 3 --representation cooling > cooling.tsv 2> /dev/null
-refused "a steady run with a cooling run (not: 't_total' is not in ...)" "differ in representation (steady and cooling)" "$ed" merge s1.tsv cooling.tsv
-refused "a missing file: the reason and the program" "^ed merge: missing.tsv: cannot read: No such file or directory" "$ed" merge s1.tsv missing.tsv
+refuses "a steady run with a cooling run (not: 't_total' is not in ...)" "differ in representation (steady and cooling)" "$ed" merge s1.tsv cooling.tsv
+refuses "a missing file: the reason and the program" "^ed merge: missing.tsv: cannot read: No such file or directory" "$ed" merge s1.tsv missing.tsv
 
 # --- the structure-factor files -----------------------------------------------------
 mdamage() {  # NAME AWK-PROGRAM: m2.tsv's first row edited into NAME
   awk -F '\t' -v OFS='\t' "!/^#/ && !done { $2; done = 1 } { print }" m2.tsv > "$1"
 }
 mdamage mnan.tsv '$4 = "nan"'
-refused "a structure factor nan" "mnan.tsv:[0-9]*: column 4 is not a finite number" "$ed" merge m1.tsv mnan.tsv
+refuses "a structure factor nan" "mnan.tsv:[0-9]*: column 4 is not a finite number" "$ed" merge m1.tsv mnan.tsv
 mdamage mneg.tsv '$5 = -0.5'
-refused "a negative structure-factor error" "mneg.tsv: row 1: an error is negative" "$ed" merge m1.tsv mneg.tsv
+refuses "a negative structure-factor error" "mneg.tsv: row 1: an error is negative" "$ed" merge m1.tsv mneg.tsv
 mdamage msam.tsv '$(NF - 1) = 0'
-refused "a star with 0 samples" "msam.tsv: row 1: the samples are not a positive integer" "$ed" merge m1.tsv msam.tsv
+refuses "a star with 0 samples" "msam.tsv: row 1: the samples are not a positive integer" "$ed" merge m1.tsv msam.tsv
 mdamage mjunk.tsv '$NF = $NF "x"'
-refused "a row with junk after its numbers" "mjunk.tsv:[0-9]*: 'x" "$ed" merge m1.tsv mjunk.tsv
+refuses "a row with junk after its numbers" "mjunk.tsv:[0-9]*: 'x" "$ed" merge m1.tsv mjunk.tsv
 head -c 3000 m2.tsv > mhalf.tsv
-refused "a structure-factor file cut short" "mhalf.tsv:[0-9]*: a line cut short" "$ed" merge m1.tsv mhalf.tsv
+refuses "a structure-factor file cut short" "mhalf.tsv:[0-9]*: a line cut short" "$ed" merge m1.tsv mhalf.tsv
 
 # --- repro: a folder of summaries ---------------------------------------------------------
 mkdir -p d
@@ -93,15 +86,15 @@ cp merged.txt d/a.tsv
 cp r.tsv r.before
 for bad in half nan negerr empty; do
   cp "$bad.tsv" d/"$bad".tsv
-  refused "repro with a $bad summary among good ones: that file is named" "^repro fig2: --dir: d/$bad.tsv" "$repro" fig2 --dir d --out r.tsv
+  refuses "repro with a $bad summary among good ones: that file is named" "^repro fig2: --dir: d/$bad.tsv" "$repro" fig2 --dir d --out r.tsv
   rm d/"$bad".tsv
 done
 cmp -s r.tsv r.before && ok "... and repro's earlier --out is as it was" || nok "repro's earlier --out was overwritten"
 cp d/a.tsv d/a-copy.tsv
-refused "repro with two summaries of one box" "d/a-copy.tsv and d/a.tsv are summaries of one box\|d/a.tsv and d/a-copy.tsv are summaries of one box" "$repro" fig2 --dir d --out r.tsv
+refuses "repro with two summaries of one box" "d/a-copy.tsv and d/a.tsv are summaries of one box\|d/a.tsv and d/a-copy.tsv are summaries of one box" "$repro" fig2 --dir d --out r.tsv
 rm d/a-copy.tsv
 # a modes table beside a summary (DIR/k/NAME.tsv) with a NaN
 mkdir -p d/k
 "$ed" merge m1.tsv m2.tsv > d/k/a.tsv
 awk -F '\t' -v OFS='\t' '!/^#/ && !done { $4 = "nan"; done = 1 } { print }' d/k/a.tsv > d/k/a.x && mv d/k/a.x d/k/a.tsv
-refused "repro with a modes table holding NaN" "d/k/a.tsv" "$repro" modes --dir d --out r.tsv
+refuses "repro with a modes table holding NaN" "d/k/a.tsv" "$repro" modes --dir d --out r.tsv
