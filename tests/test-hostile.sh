@@ -16,6 +16,7 @@
 set -u
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
+WB_BIN=$(cd "$WB_BIN" && pwd)   # absolute: the script works in $tmp (make check passes build/bin)
 ed=$WB_BIN/ed
 wb_tmpdir
 cd "$tmp" || exit 1

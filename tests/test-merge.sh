@@ -14,6 +14,7 @@
 set -u
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
+WB_BIN=$(cd "$WB_BIN" && pwd)   # absolute: the script works in $tmp (make check passes build/bin)
 ed=$WB_BIN/ed
 repro=$WB_BIN/repro
 wb_tmpdir
