@@ -6,9 +6,9 @@ ED := $(B)/bin/ed
 # locally or over ssh with --sshloginfile); tests/test-ed-parallel.sh runs it.
 PKGS += parallel
 
-ED_FIGS := ed_series ed_eos ed_tradeoff ed_shear ed_scaling ed_modes
+ED_FIGS := ed_series ed_eos ed_tradeoff ed_shear ed_scaling ed_modes ed_coverage
 FIGURES += $(patsubst %,$(FIG)/%.png,$(ED_FIGS))
-CHECKS += $(DATA)/checks/ed.tsv
+CHECKS += $(DATA)/checks/ed.tsv $(DATA)/checks/ed-target.tsv
 # tools/ed/parallel.sh run here, with and without an sshloginfile, against
 # the same seeds run serially (Section @sec:ed-realizations).
 CHECK_TAP += tests/test-ed-parallel.sh
@@ -59,6 +59,15 @@ ED_MODES_TRANSIENT := 20
 ED_MODES_CPP_quick := 20000
 ED_MODES_CPP_paper := 200000
 
+# coverage: SEEDS runs to --target-error f1_minus_f2=E in the 2 x 1 box, each
+# against a run LONGER times as long (Section @sec:ed-blocks, measuring the rule);
+# the paper tier's is the full measurement (about 5 CPU minutes)
+ED_COVERAGE_SEEDS_quick := 10
+ED_COVERAGE_SEEDS_paper := 100
+ED_COVERAGE_E_quick := 1e-2
+ED_COVERAGE_E_paper := 5e-3
+ED_COVERAGE_LONGER := 20
+
 ED_FIG_series = --alpha $(ED_SERIES_ALPHA) --cooling-collisions-per-particle $(ED_SERIES_COOLING_CPP) \
   --transient $(ED_SERIES_TRANSIENT) --collisions-per-particle $(ED_SERIES_CPP_$(QUALITY))
 ED_FIG_eos = --alpha $(ED_EOS_ALPHA) --N $(ED_EOS_N) --L $(ED_EOS_L) --transient $(ED_EOS_TRANSIENT) \
@@ -67,12 +76,18 @@ ED_FIG_tradeoff = --alpha $(ED_TRADEOFF_ALPHA) --collisions-per-particle $(ED_TR
 ED_FIG_shear = --alpha $(ED_SHEAR_ALPHA) --s-max $(ED_SHEAR_S_MAX) --runs $(ED_SHEAR_RUNS_$(QUALITY))
 ED_FIG_scaling = --collisions $(ED_SCALING_COLLISIONS_$(QUALITY)) --loads $(ED_SCALING_LOADS_$(QUALITY))
 ED_FIG_modes = --L $(ED_MODES_L) --transient $(ED_MODES_TRANSIENT) --collisions-per-particle $(ED_MODES_CPP_$(QUALITY))
+ED_FIG_coverage = --alpha 0.85 --transient 20 --seeds $(ED_COVERAGE_SEEDS_$(QUALITY)) --target $(ED_COVERAGE_E_$(QUALITY)) \
+  --longer $(ED_COVERAGE_LONGER) --checks $(DATA)/checks/ed-target.tsv
 
 $(DATA)/checks/ed.tsv: $(ED) | $(DATA)/checks
 	$(ED) checks --quality $(QUALITY) --lengths $(ED_CHECKS_LENGTHS_$(QUALITY)) --out $@
 
 $(DATA)/ed_%.tsv $(DATA)/gp/ed_%.gp &: $(ED) | $(DATA)/gp
 	$(ED) figure --quality $(QUALITY) --name $* $(ED_FIG_$*) --out $(DATA)/ed_$*.tsv --gp $(DATA)/gp/ed_$*.gp --fig $(FIG)/ed_$*
+
+# the coverage figure also writes its check table
+$(DATA)/ed_coverage.tsv $(DATA)/gp/ed_coverage.gp $(DATA)/checks/ed-target.tsv &: $(ED) | $(DATA)/gp $(DATA)/checks
+	$(ED) figure --quality $(QUALITY) --name coverage $(ED_FIG_coverage) --out $(DATA)/ed_coverage.tsv --gp $(DATA)/gp/ed_coverage.gp --fig $(FIG)/ed_coverage
 
 # ---------------------------------------------------------------- bench
 # Collisions per CPU second, ns per collision and peak memory for the benchmark
