@@ -14,6 +14,8 @@ CHECKS += $(DATA)/checks/ed.tsv $(DATA)/checks/ed-target.tsv
 CHECK_TAP += tests/test-ed-parallel.sh
 # Progress lines only on a terminal (a pseudo-terminal from script(1), util-linux).
 CHECK_TAP += tests/test-ed-progress.sh
+# ed --target-error: exit statuses, bad input, resume with a target (Section @sec:ed-blocks).
+CHECK_TAP += tests/test-ed-target.sh
 
 # ---------------------------------------------------------------- parameters
 # What the figures and the check table simulate (Sections @sec:ed-checks, @sec:ed-figures): edit a
