@@ -179,3 +179,11 @@ CHECK_TAP += tests/test-tiers.sh
 # Command stamps (Makefile, "parameters"): none for the committed summaries; paper-data-runs defines the runs' rules.
 WB_UNSTAMPED += $(if $(REP_FROZEN),$(DATA)/ed/%)
 WB_RECORD_GOALS += paper-data-runs
+
+# make plan ERR=5e-4 [QUALITY=paper]: the price of that error for every simulation
+# of the tier's figures, before anything runs (repro plan, Section @sec:rep-cost).
+.PHONY: plan
+plan: $(REPRO)
+	@test -n "$(ERR)" || { echo "make plan: give the target error, e.g. make plan ERR=5e-4" >&2; exit 2; }
+	$(REPRO) plan --tier $(QUALITY) --target-error $(ERR)
+CHECK_TAP += tests/test-repro-plan.sh
