@@ -8,7 +8,11 @@ PKGS += parallel
 
 ED_FIGS := ed_series ed_eos ed_tradeoff ed_shear ed_scaling ed_modes ed_coverage
 FIGURES += $(patsubst %,$(FIG)/%.png,$(ED_FIGS))
-CHECKS += $(DATA)/checks/ed.tsv $(DATA)/checks/ed-target.tsv
+CHECKS += $(DATA)/checks/ed.tsv
+# The coverage table of ed --target-error (written with the figure ed_coverage) is a
+# check table of both tiers once the paper tier's is committed (make figures
+# QUALITY=paper writes it, about 6 CPU minutes): the book's report page needs it.
+CHECKS += $(if $(wildcard data/paper/checks/ed-target.tsv),$(DATA)/checks/ed-target.tsv)
 # tools/ed/parallel.sh run here, with and without an sshloginfile, against
 # the same seeds run serially (Section @sec:ed-realizations).
 CHECK_TAP += tests/test-ed-parallel.sh
