@@ -170,7 +170,7 @@ BENCH :=
 # Extra test commands (executables, no arguments; settings by exported
 # variables, and WB_BIN, the programs' folder, as for the cmocka drivers),
 # each writing TAP lines on stdout (run by make check).
-CHECK_TAP := tests/test-lint.sh tests/test-revision.sh tests/test-params.sh tests/test-template.sh
+CHECK_TAP := tests/test-lint.sh tests/test-revision.sh tests/test-params.sh tests/test-template.sh tests/test-claims.sh
 include $(wildcard chapters/*.mk)
 # Workbench-wide parts that are not chapters (the woven book, ...).
 include $(wildcard mk/*.mk)
@@ -251,7 +251,7 @@ check: deps all figures
 
 # ---------------------------------------------------------------- report
 report: figures
-	@src/report.sh $(QUALITY) "$(FIGURES)" $(CHECKS) > paper.md.tmp && mv paper.md.tmp paper.md
+	@src/report.sh $(QUALITY) "$(FIGURES)" $(CHECKS) > paper.md.tmp && mv paper.md.tmp paper.md || { rm -f paper.md.tmp; exit 2; }
 	@echo "report: paper.md from $(words $(CHECKS)) check tables"
 	@if grep -qs "^# revision: .*-dirty" $(CHECKS); then echo "report: some tables were written by a build with uncommitted changes (revision ...-dirty); commit, then remove those tables and rerun for a clean provenance (a commit alone remakes nothing)" >&2; fi
 

@@ -47,7 +47,7 @@ $(BOOK)/src/index.md: $(BOOK)/manifest.tsv $(CHECKS) $(BOOK_TOOLS)
 # built at: one verdict, the same as paper.md's.
 BOOK_PAPER_CHECKS := $(patsubst $(DATA)/%,data/paper/%,$(CHECKS))
 BOOK_PAPER_FIGURES := $(patsubst $(FIG)/%,figures/paper/%,$(FIGURES))
-$(BOOK)/src/paper.md: $(BOOK_PAPER_CHECKS) src/report.sh chapters/claims.tsv chapters/errata.tsv tests/paper-numbers.tsv
+$(BOOK)/src/paper.md: $(BOOK_PAPER_CHECKS) src/report.sh src/claims.sh chapters/claims.tsv chapters/claim-rules.tsv chapters/errata.tsv tests/paper-numbers.tsv
 	@mkdir -p $(@D)
 	src/report.sh paper "$(BOOK_PAPER_FIGURES)" $(BOOK_PAPER_CHECKS) > $@.tmp && mv $@.tmp $@
 

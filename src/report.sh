@@ -38,79 +38,149 @@ echo "Each row compares what the workbench computes with an independent referenc
 echo
 
 # ---------------------------------------------------------------- the claims
-echo "## The paper's claims, one by one"
-echo
-echo "| claim | in the paper | status | evidence | rows |"
-echo "|---|---|---|---|---|"
-cat "$@" | awk -F '\t' -v nums="$nums" -v claims=chapters/claims.tsv '
+# src/claims.sh decides every claim by its rule (and stops, one line, on bad input);
+# this script prints what it decided.
+claimtab=$(src/claims.sh "$@") || exit 2
+# The awk functions every section shares: md() escapes Markdown, num() prints a label's
+# printed number, relabel() replaces the labels inside a text by their numbers, fmt() a
+# row's value with its error (a row whose reference is its error) or its reference.
+fns='
   function md(s) { gsub(/[][\\`*_^~<>$|]/, "\\\\&", s); return s }
-  # one label or several, comma-separated: "Eq. (49), (55)"
   function num(l,   w, k, i, out, x) {
     k = split(l, w, ","); out = ""
     for (i = 1; i <= k; i++) {
       x = w[i]; sub(/^ +/, "", x); sub(/ .*/, "", x)
-      x = (x in eq) ? eq[x] : w[i]
+      x = (x in eq) ? eq[x] : (x == "-" ? "this reproduction" : w[i])
       if (i > 1 && x ~ /^Eq\. /) sub(/^Eq\. /, "", x)
       out = out (i > 1 ? ", " : "") x
     }
     return out
   }
-  BEGIN { while ((getline line < nums) > 0) { split(line, a, "\t"); eq[a[1]] = a[2] } }
-  /^#/ { next } { id[++n] = $1; st[$1] = $7; val[$1] = $4; ref[$1] = $5; desc[$1] = $3 }
-  END {
-    while ((getline line < claims) > 0) {
-      if (line ~ /^#/ || line == "") continue
-      split(line, c, "\t")
-      worst = ""; k = 0; list = ""
-      for (i = 1; i <= n; i++) if (id[i] ~ c[3]) {
-        k++; s = st[id[i]]
-        if (s == "FAIL") worst = "FAIL"; else if (s == "ERRATUM" && worst != "FAIL") worst = "ERRATUM"
-        else if (s == "PASS" && worst == "") worst = "PASS"
-        if (k <= 3) list = list (k > 1 ? ", " : "") id[i]
-      }
-      if (k == 0) { printf "| %s | %s | not computed | | |\n", md(c[2]), num(c[1]); continue }
-      if (worst == "") worst = "INFO"
-      if (k > 3) list = list sprintf(" and %d more", k - 3)
-      e = c[4]
-      ev = (e in desc) ? sprintf("%s: %.4g (reference %.4g)", desc[e], val[e], ref[e]) : ""
-      printf "| %s | %s | **%s** | %s | %s |\n", md(c[2]), num(c[1]), worst, md(ev), md(list)
+  function relabel(s,   out, l, x) {
+    out = ""
+    while (match(s, /(eq|sec|fig|appen):[A-Za-z0-9_]+/)) {
+      l = substr(s, RSTART, RLENGTH); x = (l in eq) ? eq[l] : l
+      out = out substr(s, 1, RSTART - 1)
+      if (out ~ /Eq\. $/ && x ~ /^Eq\. /) x = substr(x, 5)
+      out = out x; s = substr(s, RSTART + RLENGTH)
     }
-  }'
-echo
-
-# ---------------------------------------------------------------- the errata
-echo "## Errata"
-echo
-echo "One entry per distinct misprint; the rows behind it compare the printed form with the corrected one or with an independent reference."
-echo
-cat "$@" | awk -F '\t' -v nums="$nums" -v errata=chapters/errata.tsv '
-  function md(s) { gsub(/[][\\`*_^~<>$|]/, "\\\\&", s); return s }
-  BEGIN { while ((getline line < nums) > 0) { split(line, a, "\t"); eq[a[1]] = a[2] } }
-  /^#/ { next } $7 == "ERRATUM" { id[++n] = $1; val[$1] = $4; ref[$1] = $5; desc[$1] = $3 }
-  END {
+    return out s
+  }
+  function haserr(r) { return desc[r] ~ /reference: (its|the) error/ }
+  function fmt(r) {
+    if (haserr(r)) return sprintf("%.4g +- %.2g", val[r], ref[r])
+    return sprintf("%.4g (reference %.4g)", val[r], ref[r])
+  }
+  function pv(r,   s) { if (match(desc[r], /\(p = [-+0-9.eE]+\)/)) return substr(desc[r], RSTART + 5, RLENGTH - 6); return "" }
+  function dof(r,   s) { if (match(desc[r], /[0-9]+ dof/)) return substr(desc[r], RSTART, RLENGTH - 4) + 0; return "" }
+  function model(r,   s) { s = desc[r]; sub(/^.* against /, "", s); sub(/: chi\^2\/dof.*$/, "", s); return s }
+  function loadnums(   line, a) { while ((getline line < nums) > 0) { split(line, a, "\t"); eq[a[1]] = a[2] } }
+  function loaderrata(   line, a) {
     while ((getline line < errata) > 0) {
       if (line ~ /^#/ || line == "") continue
-      split(line, c, "\t")
-      k = 0
-      for (i = 1; i <= n; i++) if (id[i] ~ c[4]) k++
-      if (k == 0) continue
-      e = c[5]
-      printf "- **%s** (%s). %s", (c[2] in eq) ? eq[c[2]] : c[2], c[1], md(c[3])
-      if (e in desc) printf " At the row `%s` (%s): printed %.6g, reference %.6g.", e, md(desc[e]), val[e], ref[e]
-      printf " %d rows.\n", k
+      split(line, a, "\t"); ne++; eid[ne] = a[1]; ekind[a[1]] = a[2]; elab[a[1]] = a[3]; etext[a[1]] = a[4]
+      epat[a[1]] = a[5]; erow[a[1]] = a[6]; eowner[a[1]] = a[7]
     }
-  }'
+  }
+  function loadclaims(   line, a) {
+    nc = split(claimtab, cl, "\n")
+    for (i = 1; i <= nc; i++) { split(cl[i], a, "\t"); cid[i] = a[1]; ck[i] = a[2]; clab[i] = a[3]; ctext[i] = a[4]
+      cst[i] = a[5]; cev[i] = a[6]; cinh[i] = a[7]; cn[i] = a[8]; crows[i] = a[9]; cnote[i] = a[10]; ci[a[1]] = i }
+  }
+  function note(s,   out, r) {
+    out = ""
+    while (match(s, /\{[^}]*\}/)) { r = substr(s, RSTART + 1, RLENGTH - 2)
+      out = out substr(s, 1, RSTART - 1) ((r in val) ? sprintf("%.4g", val[r]) : "{" r "}"); s = substr(s, RSTART + RLENGTH) }
+    return out s
+  }
+  function evidence(r) { return (r in desc) ? "`" r "`: " md(relabel(desc[r])) ": " fmt(r) : "" }
+  function stat(i,   s, k, e, j) {
+    s = "**" cst[i] "**"
+    if (cinh[i] != "") { k = split(cinh[i], e, ","); s = s "; inherits erratum"
+      for (j = 1; j <= k; j++) s = s (j > 1 ? "," : "") " " num(elab[e[j]]) " (" md(e[j]) ")" }
+    if (cnote[i] != "") s = s "; " md(relabel(note(cnote[i])))
+    return s
+  }
+'
+lib="$fns"'
+  BEGIN { loadnums() }
+  /^#/ { next } { st[$1] = $7; val[$1] = $4; ref[$1] = $5; desc[$1] = $3 }
+'
+awkr() { prog=$1; shift; cat "$@" | awk -F '\t' -v nums="$nums" -v errata=chapters/errata.tsv -v rules=chapters/claim-rules.tsv -v claimtab="$claimtab" "$lib$prog"; }
+
+echo "## How a claim is decided"
+echo
+echo "Each claim of the paper (\`chapters/claims.tsv\`) has a kind, and the kind's rule decides it from the check rows (\`src/claims.sh\`; \`chapters/claim-rules.tsv\`). A claim's status is **PASS** (it holds; \"inherits erratum ...\" when it holds once a misprint that another claim owns is corrected), **ERRATUM** (the paper prints a form that differs from its derivation), **DOES NOT HOLD** (the rows refute the claim: a sign or trend 3 errors the other way, or a simulation whose chi^2 p-value is below 0.01), **UNDECIDED** (the rows lie within 3 errors of both answers), **FAIL** (the workbench is wrong) or **NOT COMPUTED** (its rows are not in these tables). The decisive row quoted for a claim is one whose status, under the rule, is the claim's."
+echo
+echo "| kind | rule |"
+echo "|---|---|"
+awk -F '\t' '/^#/ || $0 == "" { next } { gsub(/\|/, "/", $2); printf "| %s | %s |\n", $1, $2 }' chapters/claim-rules.tsv
+echo
+echo "## The paper's claims, one by one"
+echo
+echo "| claim | in the paper | kind | status | decisive row | rows |"
+echo "|---|---|---|---|---|---|"
+awkr '
+  END { loaderrata(); loadclaims()
+    for (i = 1; i <= nc; i++) {
+      if (cid[i] == "") continue
+      printf "| %s | %s | %s | %s | %s | %s |\n", md(relabel(ctext[i])), num(clab[i]), ck[i], stat(i), evidence(cev[i]), md(crows[i])
+    }
+  }' "$@"
 echo
 
-# ---------------------------------------------------------------- the models
+# ---------------------------------------------------------------- which model (the verdict)
+awkr '
+  END { loaderrata(); loadclaims(); k = 0
+    for (i = 1; i <= nc; i++) if (ck[i] == "models") {
+      if (!k++) printf "## Which model explains the simulated force?\n\n"
+      r = cev[i]
+      if (r == "-" || !(r in val)) { printf "- %s: not computed.\n", md(ctext[i]); continue }
+      printf "- %s: **%s**. The best model is %s (`%s`): chi^2/dof %.3g over %s dof, p = %s; %s.\n", md(relabel(ctext[i])), cst[i],
+        md(relabel(model(r))), r, val[r], dof(r), pv(r), cst[i] == "PASS" ? "it fits at p >= 0.01" : "no model fits at p >= 0.01"
+    }
+    if (k) printf "\n"
+  }' "$@"
+
+# ---------------------------------------------------------------- the three lists
+awkr '
+  function entry(e, k) {
+    k = 0; for (x in val) if (x ~ epat[e] && st[x] == "ERRATUM") k++
+    if (k == 0) return
+    printf "- **%s** (%s). %s", num(elab[e]), md(e), md(relabel(etext[e]))
+    r = erow[e]
+    if (r in desc) printf " Decisive row `%s` (%s): printed %.6g, reference %.6g.", r, md(relabel(desc[r])), val[r], ref[r]
+    printf " %d rows.\n", k
+  }
+  END { loaderrata(); loadclaims()
+    printf "## Errata and claims that do not hold\n\n"
+    printf "### Misprints\n\nThe printed equation differs from its derivation; the decisive row compares the printed form with the corrected one or with an independent reference.\n\n"
+    for (j = 1; j <= ne; j++) if (ekind[eid[j]] == "misprint") entry(eid[j])
+    printf "\n### Errors of derivation\n\nA step of the derivation does not follow; the decisive row compares the step with the quantity it stands for.\n\n"
+    for (j = 1; j <= ne; j++) if (ekind[eid[j]] == "derivation") entry(eid[j])
+    printf "\n### Claims that do not hold\n\nThe rows refute the claim by the rule of its kind (How a claim is decided, above); which model explains the force is answered above.\n\n"
+    for (i = 1; i <= nc; i++) if (cst[i] == "DOES NOT HOLD" && ck[i] != "models") {
+      printf "- **%s** (%s; %s). Decisive row %s.", md(relabel(ctext[i])), num(clab[i]), ck[i], evidence(cev[i])
+      for (j = 1; j <= ne; j++) if (eowner[eid[j]] == cid[i] && ekind[eid[j]] == "claim") printf " %s", md(relabel(etext[eid[j]]))
+      printf "\n"
+    }
+    u = 0
+    for (i = 1; i <= nc; i++) if (cst[i] == "UNDECIDED") {
+      if (!u++) printf "\n### Claims the rows do not decide\n\n"
+      printf "- **%s** (%s). Row %s.\n", md(relabel(ctext[i])), num(clab[i]), evidence(cev[i])
+    }
+    printf "\n"
+  }' "$@"
+
+# ---------------------------------------------------------------- the models, row by row
 # Model by model: the chi^2 rows of chapter 7, formatted (the rows decide; this only prints them).
-cat "$@" | awk -F '\t' 'function row(id, what) { if (id in v) printf "| %s | %s | %.3g | %s |\n", what, id, v[id], d[id] }
-  /^#/ { next } $1 ~ /^rep\./ { v[$1] = $4; d[$1] = $3; s[$1] = $7; gsub(/\|/, "/", d[$1]) }
+awkr '
+  function row(id, what) { if (id in val) printf "| %s | %s | %.3g | %s | %s |\n", what, id, val[id], pv(id), md(relabel(desc[id])) }
   END {
-    if (!("rep.fig1.chi2.within_closed" in v)) exit
-    printf "## Which model explains the simulated force?\n\n"
+    if (!("rep.fig1.chi2.within_closed" in val)) exit
+    printf "### The chi^2 rows\n\n"
     printf "Each row is a chi^2 per degree of freedom of the simulation against a model with no fitted parameter (chapter 7);\n"
-    printf "1 means agreement within the errors.\n\n| model | row | chi^2/dof | what |\n|---|---|---|---|\n"
+    printf "1 means agreement within the errors, and the p-value decides (p >= 0.01: the model fits).\n\n| model | row | chi^2/dof | p | what |\n|---|---|---|---|---|\n"
     n = split("closed exact convective total convective_white convective_printed zero", m, " ")
     for (i = 1; i <= n; i++) row("rep.fig1.chi2.within_" m[i], "d = 2, alpha = 0.85, Fig. 1 boxes: " m[i])
     for (i = 1; i <= n; i++) row("rep.alpha2.chi2.within_" m[i], "d = 2, second alpha: " m[i])
@@ -118,11 +188,10 @@ cat "$@" | awk -F '\t' 'function row(id, what) { if (id in v) printf "| %s | %s 
     n3 = split("exact convective total weak_smooth zero", m3, " ")
     for (i = 1; i <= n3; i++) row("rep.3d.chi2." m3[i], "d = 3: " m3[i])
     printf "\n"
-    if ("rep.fig1.best" in v) printf "- %s.\n", d["rep.fig1.best"]
-    if ("rep.alpha2.best" in v) printf "- %s.\n", d["rep.alpha2.best"]
-    if ("rep.split.lowmodes.fraction" in v) printf "- %s: %.3g.\n", d["rep.split.lowmodes.fraction"], v["rep.split.lowmodes.fraction"]
-    if ("rep.modes.a0.85.chi2.coloured" in v) {
-      printf "\nThe structure factors themselves (Section III against `ed --modes`):\n\n| model | row | chi^2/dof | what |\n|---|---|---|---|\n"
+    if ("rep.split.lowmodes.fraction" in val)
+      printf "- The convective flux rebuilt from the measured long waves over ed'"'"'s kinetic part, mean over the resolved rectangles (`rep.split.lowmodes.fraction`): %.3g; chapter 7 splits the measured flux into its self and distinct parts (`rep.split.self.*`, `rep.split.distinct.*`).\n", val["rep.split.lowmodes.fraction"]
+    if ("rep.modes.a0.85.chi2.coloured" in val) {
+      printf "\nThe structure factors themselves (Section III against `ed --modes`):\n\n| model | row | chi^2/dof | p | what |\n|---|---|---|---|---|\n"
       k = split("a0.85 a0.7 a1 d3", g, " ")
       for (j = 1; j <= k; j++) {
         row("rep.modes." g[j] ".chi2.coloured", g[j] ": M^-1 Q, coloured noise")
@@ -131,13 +200,13 @@ cat "$@" | awk -F '\t' 'function row(id, what) { if (id in v) printf "| %s | %s 
         row("rep.modes." g[j] ".perp.chi2.white", g[j] ": transverse, white")
         row("rep.modes." g[j] ".perp.chi2.printed", g[j] ": transverse, printed Sec. III.B")
       }
-      if ("rep.modes.perp_excess.white" in v)
-        printf "\n- %s: %.3g +- %.2g.\n", d["rep.modes.perp_excess.white"], v["rep.modes.perp_excess.white"], 0
+      if ("rep.modes.perp_excess.white" in val)
+        printf "\n- %s (`rep.modes.perp_excess.white`): %s.\n", md(relabel(desc["rep.modes.perp_excess.white"])), fmt("rep.modes.perp_excess.white")
     }
-  }'
+  }' "$@"
 echo
 
-cat <<'EOT'
+awk -v nums="$nums" "$fns"' BEGIN { loadnums() } { print relabel($0) }' <<'EOT'
 ## Limits of this reproduction
 
 - Every theory curve is a model of chapters 2 and 5 with the paper's
@@ -192,9 +261,8 @@ for t in "$@"; do
   echo
   echo "| check | paper | what | computed (d = 2) | reference | status | computed (d = 3) | reference | status |"
   echo "|---|---|---|---|---|---|---|---|---|"
-  awk -F '\t' -v nums="$nums" 'function md(s) { gsub(/[][\\`*_^~<>$|]/, "\\\\&", s); return s }
-    function num(l,   w) { w = l; sub(/ .*/, "", w); return (w in eq) ? eq[w] " (" md(l) ")" : md(l) }
-    function stat(s) { return s == "PASS" ? s : "**" s "**" }
+  awk -F "\t" -v nums="$nums" "$fns"'
+    function rstat(s) { return s == "PASS" ? s : "**" s "**" }
     BEGIN { while ((getline line < nums) > 0) { split(line, a, "\t"); eq[a[1]] = a[2] } }
     /^#/ { next } { n++; id[n] = $1; lab[$1] = $2; d[$1] = $3; v[$1] = $4; r[$1] = $5; s[$1] = $7 }
     END {
@@ -203,9 +271,9 @@ for t in "$@"; do
         if (x ~ /\.d3$/) { y = x; sub(/\.d3$/, ".d2", y); if (y in v) continue }
         if (x ~ /\.d2$/) {
           y = x; sub(/\.d2$/, ".d3", y); base = x; sub(/\.d2$/, "", base); dd = d[x]; sub(/ \(d=2\)$/, "", dd)
-          if (y in v) { printf "| %s | %s | %s | %.10g | %.10g | %s | %.10g | %.10g | %s |\n", base, num(lab[x]), md(dd), v[x], r[x], stat(s[x]), v[y], r[y], stat(s[y]); continue }
+          if (y in v) { printf "| %s | %s | %s | %.10g | %.10g | %s | %.10g | %.10g | %s |\n", base, num(lab[x]), md(relabel(dd)), v[x], r[x], rstat(s[x]), v[y], r[y], rstat(s[y]); continue }
         }
-        printf "| %s | %s | %s | %.10g | %.10g | %s | | | |\n", x, num(lab[x]), md(d[x]), v[x], r[x], stat(s[x])
+        printf "| %s | %s | %s | %.10g | %.10g | %s | | | |\n", x, num(lab[x]), md(relabel(d[x])), v[x], r[x], rstat(s[x])
       }
     }' "$t"
   echo
