@@ -74,7 +74,6 @@ cat "$@" | awk -F '\t' -v claims="$claims" -v errata="$errata" -v rules="$rules"
       cid = c[1]; k = c[2]; pat = c[5]; ev = c[6]
       if (cid in kindof) die(claims ": claim " cid " is there twice")
       if (!(k in rule)) die(claims ": claim " cid ": kind " k " has no rule in " rules)
-      for (j in eowner) if (eowner[j] == cid) owned[cid]++
       kindof[cid] = k; ++m; cl[m] = cid
       m_rows = 0; list = ""; worst = ""; inh = ""; delete seen
       npass = 0; nbad = 0; nund = 0; best = ""
