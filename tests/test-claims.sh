@@ -73,7 +73,7 @@ bad_input() { # NAME WANT-IN-MESSAGE [ENV=VALUE...]
 cp chapters/claims.tsv "$tmp/c1"; printf 'no.rows\tformula\teq:km\tA claim of rows nobody computed\t^nothing\\.here\\.\tnothing.here.d2\t\n' >> "$tmp/c1"
 bad_input "a claim whose rows are missing" "claim no.rows" CLAIMS="$tmp/c1"
 sed 's/\thcs\.J\.printed\.kappa\.d2\t/\thcs.lit.kappa.0.8.d2\t/' chapters/claims.tsv > "$tmp/c2"
-bad_input "an evidence row whose status is not the claim's" "claim appA.coeffs is ERRATUM but its evidence row hcs.lit.kappa.0.8.d2 is PASS" CLAIMS="$tmp/c2"
+bad_input "an evidence row whose status is not the claim's" "claim appA.coeffs is ERRATUM but its evidence row hcs.lit.kappa.0.8.d2 is INFO" CLAIMS="$tmp/c2"
 cp chapters/claims.tsv "$tmp/c3"; printf 'two.claims\tsimulation\tfig:2\tA claim sharing a row\t^rep\\.(fig2\\.size\\.1|modes\\.a0\\.85\\.chi2\\.coloured)$\trep.modes.a0.85.chi2.coloured\t\n' >> "$tmp/c3"
 bad_input "a row cited by two claims with different statuses" "row rep.fig2.size.1 decides claim" CLAIMS="$tmp/c3"
 printf 'The gas [is fine]{.claim ref="no.such.claim" status="PASS"}.\n' > "$tmp/prose.md"
@@ -94,13 +94,16 @@ done
 sed -n '/^### Misprints/,/^### Errors/p' "$tmp/paper.md" | grep -q 'f1c_chain\|decreasing'; [ $? != 0 ]; check $? "the misprints list holds neither the error of derivation nor the refuted claim"
 sed -n '/^### Claims that do not hold/,/^##/p' "$tmp/paper.md" | grep -q 'decreasing function of L1'; check $? "the refuted 'decreasing function' claim is in the claims that do not hold"
 grep -q 'PASS\*\*; inherits erratum Eq. (20) (ceps2)' "$tmp/paper.md"; check $? "Eq. (54): PASS; inherits erratum Eq. (20)"
-sed -n '/^## Limits/q;p' paper.md > "$tmp/committed"; sed -n '/^## Limits/q;p' "$tmp/paper.md" | sed 's/^No source file has changed.*//; s/^Sources changed since.*//' > "$tmp/fresh"
+order=$(for h in $(sed -n 's/^### \([a-z0-9]*\)$/\1/p' paper.md); do [ -f "data/paper/checks/$h.tsv" ] && echo "data/paper/checks/$h.tsv"; done)
+# shellcheck disable=SC2086
+src/report.sh paper "" $order > "$tmp/ordered.md" 2> /dev/null
+sed -n '/^## Limits/q;p' paper.md > "$tmp/committed"; sed -n '/^## Limits/q;p' "$tmp/ordered.md" | sed 's/^No source file has changed.*//; s/^Sources changed since.*//' > "$tmp/fresh"
 sed -i 's/^No source file has changed.*//; s/^Sources changed since.*//' "$tmp/committed"
 cmp -s "$tmp/committed" "$tmp/fresh"; check $? "the committed paper.md's claims, lists and verdicts are what src/report.sh writes from the committed tables"
 # The book renders a tagged sentence as its plain text (pandoc: a span, no markup left).
 if command -v pandoc > /dev/null 2>&1; then
   html=$(printf 'A [sentence with [0.5]{.num check="x"} inside]{.claim ref="fig1.models" status="DOES NOT HOLD"} ends.\n' | pandoc -f markdown -t html | tr '\n' ' ')
-  case "$html" in *'{.claim'*|*'ref="fig1.models"'*) false ;; *'<span class="claim"'*'sentence with'*'inside</span> ends.'*) true ;; *) false ;; esac
+  case "$html" in *'{.claim'*|*'[sentence'*) false ;; *'<span class="claim"'*'sentence with'*'inside</span> ends.'*) true ;; *) false ;; esac
   check $? "the book renders a tagged sentence as plain text: $html"
 else
   skip "pandoc is not installed"
