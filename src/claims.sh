@@ -2,15 +2,17 @@
 # claims.sh [--tags] TABLE.tsv... -- decide every claim of chapters/claims.tsv from the
 # check tables, by the rule of its kind (chapters/claim-rules.tsv), and print one line per
 # claim (tab-separated):
-#     id kind labels claim status evidence inherits nrows rows note
-# (inherits: the erratum ids of chapters/errata.tsv that the claim's rows show but another
-# claim owns; rows: the first three matching row ids and how many more).  With --tags,
+#     id kind labels claim status evidence inherits nrows rows note named
+# (evidence: the decisive row, whose status under the rule is the claim's: the row
+# claims.tsv names when it is, else the one the rule picks, and named is then the row
+# claims.tsv names; inherits: the erratum ids of chapters/errata.tsv that the claim's
+# rows show but another claim owns; rows: the first three matching row ids and how many more).  With --tags,
 # print instead one line per tagged sentence [...]{.claim ref="ID" status="S"} of the
 # prose (chapters/*.md, instructor/*.md, README.md; $CLAIM_TAGS overrides the list):
 #     file ref said verdict
 # where verdict is the status of claim ID, or of the row ID under the rules.
 # Bad input stops with one line naming it, exit 2: a claim whose rows are missing, an
-# evidence row whose status is not the claim's, an ERRATUM row in no erratum, a row cited
+# evidence row in no table or outside its pattern, an ERRATUM row in no erratum, a row cited
 # by two claims with different statuses, a tagged sentence citing nothing that exists.
 # $CLAIMS and $ERRATA override chapters/claims.tsv and chapters/errata.tsv (tests).
 # Support code: explains no physics; the rules are those of chapters/claim-rules.tsv.
@@ -71,7 +73,7 @@ cat "$@" | awk -F '\t' -v claims="$claims" -v errata="$errata" -v rules="$rules"
       if (line ~ /^#/ || line == "") continue
       nc = split(line, c, "\t")
       if (nc < 6) die(claims ": not 6 or 7 columns: " substr(line, 1, 40))
-      cid = c[1]; k = c[2]; pat = c[5]; ev = c[6]
+      cid = c[1]; k = c[2]; pat = c[5]; ev = c[6]; named = ev
       if (cid in kindof) die(claims ": claim " cid " is there twice")
       if (!(k in rule)) die(claims ": claim " cid ": kind " k " has no rule in " rules)
       kindof[cid] = k; ++m; cl[m] = cid
@@ -102,19 +104,29 @@ cat "$@" | awk -F '\t' -v claims="$claims" -v errata="$errata" -v rules="$rules"
         if (k == "models") {
           if (best == "") die(claims ": claim " cid ": no chi^2 row with a p-value matches " pat)
           status = worst == "FAIL" ? "FAIL" : (pval(best) >= 0.01 ? "PASS" : "DOES NOT HOLD")
-          if (ev != best) die(claims ": claim " cid ": evidence row " ev " is not the best model, " best)
-          decides[cid, ev] = 1
+          decides[cid, best] = 1
         } else if (worst != "") status = worst
         else if (npass > 0) status = "PASS"
         else if (nund > 0) status = "UNDECIDED"
         else die(claims ": claim " cid ": no row of " pat " decides it (all INFO)")
-        ve = verdict(ev, k, cid)
-        if (k == "models") ve = status
-        if (ve != status) die(claims ": claim " cid " is " status " but its evidence row " ev " is " ve)
+        # The decisive row: the one claims.tsv names when its status is that of the claim (the paper
+        # tier); else (another tier) the row the rule picks: the best model, the smallest p, or
+        # the first row of the status of the claim.
+        if (k == "models") ev = best
+        else if (verdict(ev, k, cid) != status) {
+          ev = ""
+          for (i = 1; i <= n; i++) {
+            r = id[i]
+            if (r !~ pat || verdict(r, k, cid) != status) continue
+            if (ev == "" || (k == "simulation" && pval(r) < pval(ev))) ev = r
+            if (k != "simulation") break
+          }
+          if (ev == "") die(claims ": claim " cid " is " status " but no row of " pat " is")
+        }
       }
       if (m_rows > 3) list = list sprintf(" and %d more", m_rows - 3)
       cstat[cid] = status
-      out[m] = cid "\t" k "\t" c[3] "\t" c[4] "\t" status "\t" ev "\t" inh "\t" m_rows "\t" list "\t" c[7]
+      out[m] = cid "\t" k "\t" c[3] "\t" c[4] "\t" status "\t" ev "\t" inh "\t" m_rows "\t" list "\t" c[7] "\t" (ev == named ? "" : named)
     }
     # a row cited by two claims with different statuses
     for (key in decides) {

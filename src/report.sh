@@ -85,7 +85,7 @@ fns='
   function loadclaims(   line, a) {
     nc = split(claimtab, cl, "\n")
     for (i = 1; i <= nc; i++) { split(cl[i], a, "\t"); cid[i] = a[1]; ck[i] = a[2]; clab[i] = a[3]; ctext[i] = a[4]
-      cst[i] = a[5]; cev[i] = a[6]; cinh[i] = a[7]; cn[i] = a[8]; crows[i] = a[9]; cnote[i] = a[10]; ci[a[1]] = i }
+      cst[i] = a[5]; cev[i] = a[6]; cinh[i] = a[7]; cn[i] = a[8]; crows[i] = a[9]; cnote[i] = a[10]; cnamed[i] = a[11]; ci[a[1]] = i }
   }
   function note(s,   out, r) {
     out = ""
@@ -99,6 +99,7 @@ fns='
     if (cinh[i] != "") { k = split(cinh[i], e, ","); s = s "; inherits erratum"
       for (j = 1; j <= k; j++) s = s (j > 1 ? "," : "") " " num(elab[e[j]]) " (" md(e[j]) ")" }
     if (cnote[i] != "") s = s "; " md(relabel(note(cnote[i])))
+    if (cnamed[i] != "") s = s "; in this tier the row claims.tsv names, " md(cnamed[i]) ", is not decisive"
     return s
   }
 '

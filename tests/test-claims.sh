@@ -32,6 +32,15 @@ bad=$(awk -F '\t' 'NR == FNR { st[$1] = $7; d[$1] = $3; v[$1] = $4; next }
 bad=$(awk -F '\t' 'NR == FNR { r[$1] = $5; tol[$1] = $6; next } $5 == "PASS" && ($2 == "formula" || $2 == "qualitative") && r[$6] + 0 == 0 && tol[$6] + 0 == 0 { print $1 }' "$tmp/rows" "$tmp/claims")
 [ -z "$bad" ]; check $? "no PASS claim quotes a bare number against a reference of 0: ${bad:-none}"
 
+# In the paper tier the decisive row is the one claims.tsv names (src/claims.sh picks another only where it is not decisive).
+bad=$(awk -F '\t' '$11 != "" { print $1 " (" $11 " named, " $6 " decisive)" }' "$tmp/claims")
+[ -z "$bad" ]; check $? "every claim quotes the row chapters/claims.tsv names: ${bad:-all}"
+# Another tier (here the paper tables with a decisive row made INFO) quotes the row the rule picks, and says so.
+awk -F '\t' -v OFS='\t' '$1 == "rep.fig2.squares_size.0.85" { $7 = "INFO"; sub(/p = [-+0-9.eE]+/, "p = 0.001", $3) } { print }' data/paper/checks/repro.tsv > "$tmp/repro.tsv"
+# shellcheck disable=SC2086
+src/claims.sh $(echo $tabs | tr ' ' '
+' | grep -v repro.tsv) "$tmp/repro.tsv" | awk -F '\t' '$1 == "fig2.no_size" { print $5 ", " $6 ", " $11 }' > "$tmp/swap"
+is "a claim whose named row is not decisive in a tier quotes the decisive one" "$(cat "$tmp/swap")" "DOES NOT HOLD, rep.fig2.squares_size.0.85, rep.fig2.size.1"
 claim() { awk -F '\t' -v c="$1" -v f="$2" '$1 == c { print $f }' "$tmp/claims"; }
 is "Appendix A: ERRATUM, decided by the printed J's kappa" "$(claim appA.coeffs 5) $(claim appA.coeffs 6)" "ERRATUM hcs.J.printed.kappa.d2"
 is "k_m: PASS against the root of kappa - mu = d eta/2, alpha_end in its note" "$(claim km.stable 5) $(claim km.stable 6) $(claim km.stable 10 | grep -o 'fh.stability.alpha_end.d2' | head -1)" "PASS fh.stability.beta_km.d2 fh.stability.alpha_end.d2"
@@ -72,8 +81,8 @@ bad_input() { # NAME WANT-IN-MESSAGE [ENV=VALUE...]
 }
 cp chapters/claims.tsv "$tmp/c1"; printf 'no.rows\tformula\teq:km\tA claim of rows nobody computed\t^nothing\\.here\\.\tnothing.here.d2\t\n' >> "$tmp/c1"
 bad_input "a claim whose rows are missing" "claim no.rows" CLAIMS="$tmp/c1"
-sed 's/\thcs\.J\.printed\.kappa\.d2\t/\thcs.lit.kappa.0.8.d2\t/' chapters/claims.tsv > "$tmp/c2"
-bad_input "an evidence row whose status is not the claim's" "claim appA.coeffs is ERRATUM but its evidence row hcs.lit.kappa.0.8.d2 is INFO" CLAIMS="$tmp/c2"
+sed 's/\thcs\.J\.printed\.kappa\.d2\t/\thcs.J.printed.kappa.d4\t/' chapters/claims.tsv > "$tmp/c2"
+bad_input "an evidence row that no table has" "claim appA.coeffs: evidence row hcs.J.printed.kappa.d4 is in no check table" CLAIMS="$tmp/c2"
 cp chapters/claims.tsv "$tmp/c3"; printf 'two.claims\tsimulation\tfig:2\tA claim sharing a row\t^rep\\.(fig2\\.size\\.1|modes\\.a0\\.85\\.chi2\\.coloured)$\trep.modes.a0.85.chi2.coloured\t\n' >> "$tmp/c3"
 bad_input "a row cited by two claims with different statuses" "row rep.fig2.size.1 decides claim" CLAIMS="$tmp/c3"
 printf 'The gas [is fine]{.claim ref="no.such.claim" status="PASS"}.\n' > "$tmp/prose.md"
