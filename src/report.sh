@@ -107,7 +107,7 @@ lib="$fns"'
   BEGIN { loadnums() }
   /^#/ { next } { st[$1] = $7; val[$1] = $4; ref[$1] = $5; desc[$1] = $3 }
 '
-awkr() { prog=$1; shift; cat "$@" | awk -F '\t' -v nums="$nums" -v errata=chapters/errata.tsv -v rules=chapters/claim-rules.tsv -v claimtab="$claimtab" "$lib$prog"; }
+awkr() { prog=$1; shift; cat "$@" | awk -F '\t' -v nums="$nums" -v errata="${ERRATA:-chapters/errata.tsv}" -v claimtab="$claimtab" "$lib$prog"; }
 
 echo "## How a claim is decided"
 echo
@@ -115,7 +115,7 @@ echo "Each claim of the paper (\`chapters/claims.tsv\`) has a kind, and the kind
 echo
 echo "| kind | rule |"
 echo "|---|---|"
-awk -F '\t' '/^#/ || $0 == "" { next } { gsub(/\|/, "/", $2); printf "| %s | %s |\n", $1, $2 }' chapters/claim-rules.tsv
+awk -F '\t' '/^#/ || $0 == "" { next } { gsub(/\|/, "/", $2); printf "| %s | %s |\n", $1, $2 }' "${RULES:-chapters/claim-rules.tsv}"
 echo
 echo "## The paper's claims, one by one"
 echo

@@ -133,7 +133,10 @@ for c in 01-good 02-bad 03a-one 03b-two; do
 done
 "$here/index.sh" "$t/book/manifest.tsv" quick "$t/checks/fixture.tsv" > "$t/index.md"
 "$here/page.sh" index "$t/index.md" "$t/book/index.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
-"$here/../report.sh" quick "$t/checks/fixture.tsv" > "$t/paper.md"
+# the report decides the claims of a fixture claims.tsv (src/claims.sh stops on claims whose rows are missing)
+printf 'fix.claim\tformula\teq:km\tA fixture claim\t^fix\\.\tfix.two\t\n' > "$t/claims.tsv"
+printf 'fixtwo\tmisprint\teq:km\tA fixture misprint\t^fix\\.two$\tfix.two\tfix.claim\n' > "$t/errata.tsv"
+CLAIMS="$t/claims.tsv" ERRATA="$t/errata.tsv" CLAIM_TAGS=/dev/null "$here/../report.sh" quick "" "$t/checks/fixture.tsv" > "$t/paper.md"
 "$here/page.sh" report "$t/paper.md" "$t/book/paper.html" "$t/book/manifest.tsv" "$fig" "$t/checks" quick 2> /dev/null
 cp "$here/book.css" "$here/book-check.js" "$t/book/"
 
