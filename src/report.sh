@@ -207,6 +207,31 @@ awkr '
   }' "$@"
 echo
 
+# ---------------------------------------------------------------- where the theory holds (chapter 7's map)
+# Which part of the disagreement is the stress formula, the noise, the scale and the density:
+# the rows of the validity map, the measured-correlation model and the density series, printed.
+awkr '
+  function cell(id) { return (id in val) ? fmt(id) : "" }
+  END {
+    if (!("rep.valid.best.p" in val)) exit
+    printf "## Where the paper'"'"'s theory holds\n\n"
+    printf "Model over simulation, mean over the rectangles 2 pi/L1 = 1.3, 2, 3 k_m of each alpha (rows `rep.valid.aALPHA.MODEL.ratio`; 1 is agreement), and the p-value of each model there:\n\n"
+    printf "| alpha | pressure (Eq. (65)), coloured | convective, coloured | convective, white | total, coloured | the gas'"'"'s own correlations | best p |\n|---|---|---|---|---|---|---|\n"
+    k = split("0.7 0.8 0.85 0.9 0.95", a, " ")
+    for (i = 1; i <= k; i++) {
+      b = "rep.valid.a" a[i] "."; best = 0
+      nm = split("pressure pressure_white convective convective_white total total_white measured", mm, " ")
+      for (j = 1; j <= nm; j++) if ((b mm[j] ".p") in val && val[b mm[j] ".p"] > best) best = val[b mm[j] ".p"]
+      printf "| %s | %s | %s | %s | %s | %s | %.2g |\n", a[i], cell(b "pressure.ratio"), cell(b "convective.ratio"), cell(b "convective_white.ratio"), cell(b "total.ratio"), cell(b "measured.ratio"), best
+    }
+    printf "\nFrom these rows (chapter 7: the measured-correlation model, the validity map, the density series):\n\n"
+    printf "- **The stress formula.** Rebuilt from the gas'"'"'s own structure factors over an isotropic cutoff, the convective flux the paper leaves out carries %s of the force in the short boxes and %s in the long ones (`rep.meas.share.short`, `rep.meas.share.long`); Eq. (65)'"'"'s pressure term with the measured phi eps has chi^2 %s over 20 boxes (`rep.meas.kcmax.pressure.chi2`) and does not converge, since the measured phi eps falls like k to the power %s (`rep.meas.decay.phi_eps.measured`).\n", cell("rep.meas.share.short"), cell("rep.meas.share.long"), cell("rep.meas.kcmax.pressure.chi2"), cell("rep.meas.decay.phi_eps.measured")
+    printf "- **The noise.** The coloured convective model over the simulation goes from %s at alpha = 0.7 to %s at 0.95 (past 1: its elastic-limit artefact), the white one from %s to %s (`rep.valid.a*.convective*.ratio`).\n", cell("rep.valid.a0.7.convective.ratio"), cell("rep.valid.a0.95.convective.ratio"), cell("rep.valid.a0.7.convective_white.ratio"), cell("rep.valid.a0.95.convective_white.ratio")
+    printf "- **The scale.** As k_m lambda falls from 1.21 to 0.55 the convective models approach the simulation, but no model agrees within the errors anywhere in the map: the best p is %.2g (`rep.valid.best.p`); the paper'"'"'s pressure model does not approach it at all (`rep.valid.claim.approach.pressure`, %s).\n", val["rep.valid.best.p"], st["rep.valid.claim.approach.pressure"]
+    printf "- **The density.** N (f1 - f2)/2 of the 4 x 1 box is one constant from n sigma^2 = 0.025 to 0.00625 (p = %.2g, `rep.dens.4x1.dilute.p`); that of the 6 x 1 box is not (p = %.2g), and its extrapolation to n sigma^2 -> 0 removes %s of its gap to the coloured convective model (`rep.dens.6x1.excluded_share`).\n", val["rep.dens.4x1.dilute.p"], val["rep.dens.6x1.dilute.p"], cell("rep.dens.6x1.excluded_share")
+  }' "$@"
+echo
+
 awk -v nums="$nums" "$fns"' BEGIN { loadnums() } { print relabel($0) }' <<'EOT'
 ## Limits of this reproduction
 
