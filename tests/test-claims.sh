@@ -28,8 +28,9 @@ bad=$(awk -F '\t' 'NR == FNR { st[$1] = $7; d[$1] = $3; v[$1] = $4; next }
     else want = (st[e] == "INFO") ? "UNDECIDED" : (st[e] == "ERRATUM" && s == "DOES NOT HOLD") ? s : st[e]
     if (want != s) print c " is " s ", its row " e " gives " want }' "$tmp/rows" "$tmp/claims")
 [ -z "$bad" ]; check $? "every claim's evidence row has the claim's status: ${bad:-all}"
-# A PASS quoted against a reference of 0 compares a quantity that is zero: its tolerance is not 0.
-bad=$(awk -F '\t' 'NR == FNR { r[$1] = $5; tol[$1] = $6; next } $5 == "PASS" && ($2 == "formula" || $2 == "qualitative") && r[$6] + 0 == 0 && tol[$6] + 0 == 0 { print $1 }' "$tmp/rows" "$tmp/claims")
+# A PASS quoted against a reference of 0 compares a quantity that is zero: its tolerance is not 0,
+# unless the quantity is computed exactly zero (an exact zero checked exactly, as rho phi is).
+bad=$(awk -F '\t' 'NR == FNR { r[$1] = $5; tol[$1] = $6; val[$1] = $4; next } $5 == "PASS" && ($2 == "formula" || $2 == "qualitative") && r[$6] + 0 == 0 && tol[$6] + 0 == 0 && val[$6] + 0 != 0 { print $1 }' "$tmp/rows" "$tmp/claims")
 [ -z "$bad" ]; check $? "no PASS claim quotes a bare number against a reference of 0: ${bad:-none}"
 
 # In the paper tier the decisive row is the one claims.tsv names (src/claims.sh picks another only where it is not decisive).

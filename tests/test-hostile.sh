@@ -88,7 +88,7 @@ forge() {
   c=$({ printf '%s\n' "$head1"; cat p2; } | crc)
   { printf '%s\n' "$head1"; cat p2; printf 'crc32=%s\n' "$c"; } > forged
 }
-# the run options are 14 doubles (ed_main.c's table order), then the CPU time
+# the run options are 14 doubles (ed_main.c's table order), the target (3 doubles), then the CPU time
 forge 72 0000000000001440    # --representation = 5.0: no such choice
 refuses "a forged checkpoint with --representation 5 (correct crc)" "not a choice of --representation" "$ed" --resume forged
 forge 0 0000000000000840     # --d = 3 on a 2D state
@@ -97,7 +97,7 @@ forge 8 cdccccccccccec3f     # --alpha = 0.9 against the state's 0.85
 refuses "a forged checkpoint with --alpha 0.9 on a state of 0.85" "do not describe its state (the value of the state is not the saved options' alpha)" "$ed" --resume forged
 forge 8 000000000000f87f     # --alpha = NaN
 refuses "a forged checkpoint with --alpha NaN" "is outside" "$ed" --resume forged
-forge 112 000000000000f87f   # the CPU time NaN
+forge 136 000000000000f87f   # the CPU time NaN
 refuses "a forged checkpoint with a NaN CPU time" "CPU time" "$ed" --resume forged
 forge 0 0000000000000040; cmp -s forged ck && ok "... the forger rebuilds the intact checkpoint byte for byte" || nok "the forger does not rebuild the checkpoint"
 
