@@ -104,7 +104,7 @@ done
 sed -n '/^### Misprints/,/^### Errors/p' "$tmp/paper.md" | grep -q 'f1c_chain\|decreasing'; [ $? != 0 ]; check $? "the misprints list holds neither the error of derivation nor the refuted claim"
 sed -n '/^### Claims that do not hold/,/^##/p' "$tmp/paper.md" | grep -q 'decreasing function of L1'; check $? "the refuted 'decreasing function' claim is in the claims that do not hold"
 grep -q 'PASS\*\*; inherits erratum Eq. (20) (ceps2)' "$tmp/paper.md"; check $? "Eq. (54): PASS; inherits erratum Eq. (20)"
-order=$(for h in $(sed -n 's/^### \([a-z0-9]*\)$/\1/p' paper.md); do [ -f "data/paper/checks/$h.tsv" ] && echo "data/paper/checks/$h.tsv"; done)
+order=$(for h in $(sed -n 's/^### \([a-z0-9_-]*\)$/\1/p' paper.md); do [ -f "data/paper/checks/$h.tsv" ] && echo "data/paper/checks/$h.tsv"; done)
 # shellcheck disable=SC2086
 src/report.sh paper "" $order > "$tmp/ordered.md" 2> /dev/null
 sed -n '/^## Limits/q;p' paper.md > "$tmp/committed"; sed -n '/^## Limits/q;p' "$tmp/ordered.md" | sed 's/^No source file has changed.*//; s/^Sources changed since.*//' > "$tmp/fresh"
