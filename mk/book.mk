@@ -1,4 +1,4 @@
-# mk/book.mk -- the woven book (issue 7): every chapter and the reproduction
+# mk/book.mk -- the woven book: every chapter and the reproduction
 # report woven into one offline site under $(B)/book/, checked page by page
 # in headless Chromium by make check.  Included by the Makefile; $(B),
 # $(DATA), $(FIG), $(QUALITY), $(CHAPTERS), $(FIGURES) and $(CHECKS) come

@@ -1,5 +1,5 @@
-# mk/fuzz.mk -- coverage-guided fuzzing of every parser of outside input
-# (issue 21).  Included by the Makefile.
+# mk/fuzz.mk -- coverage-guided fuzzing of every parser of outside input.
+# Included by the Makefile.
 #
 #   make fuzz [FUZZ_SECONDS=180] [FUZZ_TARGETS="opts summary ckpt table repro"]
 #       builds each harness of tests/fuzz/ with clang -fsanitize=fuzzer,
@@ -20,7 +20,7 @@
 # --modes files, and the strict wb_summary_parse), ckpt (the checkpoint
 # envelope, then ed_sim_load), table (wb_table_read, repro's reader of ed
 # --modes files), repro (repro's validation of a folder of summaries and of a
-# modes table: repro_main.c's load checks, issue 29).
+# modes table: repro_main.c's load checks).
 # The report's check-table reader is shell (src/report.sh, awk), not C: it
 # has no harness.
 

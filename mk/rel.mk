@@ -1,4 +1,4 @@
-# mk/rel.mk -- data safety (issue 21): checkpoints carry a crc32 (zlib) and
+# mk/rel.mk -- data safety: checkpoints carry a crc32 (zlib) and
 # the identity of the build; the tests of the promises README's "Data
 # safety" lists.  Fuzzing is mk/fuzz.mk, long soaks mk/soak.mk.
 #

@@ -1,5 +1,5 @@
 # mk/sched.mk -- the paper tier's simulations as jobs for a batch scheduler
-# (tools/ed/submit-tier.sh, issue 31).  Support code: explains no physics.
+# (tools/ed/submit-tier.sh).  Support code: explains no physics.
 #
 #   SCHED_JOBS=FILE make paper-data-jobs [QUALITY=paper]
 #

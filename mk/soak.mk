@@ -1,4 +1,4 @@
-# mk/soak.mk -- long soaks of the simulator of chapter 6 (issue 21): a
+# mk/soak.mk -- long soaks of the simulator of chapter 6: a
 # benchmark-like target, never part of make check.
 #
 #   make soak [SOAK_COLLISIONS=1e8] [SOAK_CHECKS=100]

@@ -1,6 +1,6 @@
 #!/bin/sh
 # revision.sh -- the build identity compiled into every program and written
-# into every data header and checkpoint (Makefile's REV; issue 29): the
+# into every data header and checkpoint (Makefile's REV): the
 # commit, and for sources that differ from it, "COMMIT+HASH-dirty", where
 # HASH is the first 8 hex digits of the sha1 of `git diff HEAD` (the tracked
 # sources' changes, binary files included) and of the untracked files under

@@ -137,7 +137,7 @@ int wb_ckpt_read(const char *path, const char *kind, unsigned long layout, size_
                  unsigned char **file, size_t *off, size_t *len, char *why, size_t wlen)
 {
     *file = NULL;
-    int fd = open(path, O_RDONLY | O_NONBLOCK);  /* a FIFO must not block the open (issue 29: ed --resume FIFO hung) */
+    int fd = open(path, O_RDONLY | O_NONBLOCK);  /* a FIFO must not block the open (ed --resume of a FIFO once hung) */
     if (fd < 0) { snprintf(why, wlen, "cannot be read: %s", strerror(errno)); return -1; }
     struct stat st;
     if (fstat(fd, &st) != 0) { snprintf(why, wlen, "cannot be read: %s", strerror(errno)); close(fd); return -1; }

@@ -1,4 +1,4 @@
-/* wb_ckpt.h -- checkpoint files that cannot be silently wrong (issue 21).
+/* wb_ckpt.h -- checkpoint files that cannot be silently wrong.
  *
  * A checkpoint is a payload (whatever the program saves: for ed, its run
  * options and ed_sim_save's image of the state) wrapped in an envelope:

@@ -18,7 +18,7 @@ typedef struct {
     char params[4096];     /* the "# param: --X = V" header lines, without "# param: ", one a line */
 } wb_summary;
 
-/* Read path into s, strictly (issue 29: a reader checks what it takes in):
+/* Read path into s, strictly (a reader checks what it takes in):
  * '#' lines are the header; every other line is name<TAB>value, the name of
  * letters, digits and _, the value one finite number and nothing after it;
  * no name twice; the file ends with a newline (a summary cut short, or still

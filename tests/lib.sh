@@ -1,5 +1,5 @@
 # shellcheck shell=sh
-# tests/lib.sh -- what the TAP test scripts of tests/ share (issue 20).
+# tests/lib.sh -- what the TAP test scripts of tests/ share.
 # Sourced, POSIX sh:  . "$(dirname "$0")/lib.sh"   (make check runs the
 # scripts from the workbench's root, so are their relative paths).
 # Support code: explains no physics.

@@ -1,6 +1,6 @@
 -- book.lua -- pandoc (2.17) Lua filter that weaves one page of the book.
 --
--- Support code for the woven book (issue 7): explains no physics.
+-- Support code for the woven book: explains no physics.
 --   * Code blocks holding noweb chunks (<<name>>= ... @) become literate
 --     chunks: each is numbered, its name links to the first definition of
 --     that name (noweb concatenates definitions with the same name), each
