@@ -147,8 +147,14 @@ refuses "--collisions-per-particle 1 (one sample: every error inf)" "an error ne
 "$ed" $small > out 2>&1
 check $(awk -F '\t' '$2 !~ /^-?[0-9]/ { bad = 1 } END { exit bad }' out && echo 0 || echo 1) "a run that answers prints only finite numbers"
 
-# --- the memory a run needs, estimated before it allocates (issue 29) --------------
-if command -v prlimit > /dev/null; then
+# --- the memory a run needs, estimated before it allocates --------------------------
+# (AddressSanitizer reserves terabytes of shadow address space at start: under an
+# address-space limit a sanitizer build dies before main, so these two are for the
+# plain build only.)
+if case "$WB_BIN" in */san/*) true ;; *) false ;; esac; then
+  skip "the address-space limit of a sanitizer build stops ASan itself, before ed runs"
+  skip "the address-space limit of a sanitizer build stops ASan itself, before ed runs"
+elif command -v prlimit > /dev/null; then
   refuses "a box of 6.4 million disks under a 1 GB address-space limit" "L1: the run would need about 2.[0-9]* GB of memory (N = 6400000 particles" \
     prlimit --as=1000000000 "$ed" --L1 400 --L2 400
   refuses "a run whose samples would not fit (1e9 collisions per particle)" "collisions-per-particle: the run would need about" \
