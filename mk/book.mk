@@ -22,6 +22,9 @@ BOOK_MATH_FONT ?= /usr/share/fonts/opentype/stix-word/STIXMath-Regular.otf
 
 BOOK := $(B)/book
 BOOK_TOOLS := $(wildcard src/book/*)
+# the paper tier's check tables: the index counts them, the report page weaves
+# them, and a chapter page shows their status beside the tier being built
+BOOK_PAPER_CHECKS := $(patsubst $(DATA)/%,data/paper/%,$(CHECKS))
 BOOK_CHAPTER_PAGES := $(patsubst chapters/%.md,$(BOOK)/%.html,$(CHAPTERS))
 BOOK_PAGES := $(BOOK)/index.html $(BOOK_CHAPTER_PAGES) $(BOOK)/paper.html
 BOOK_ASSETS := $(BOOK)/book.css $(BOOK)/book-check.js $(BOOK)/fonts/book-math.otf
@@ -42,17 +45,16 @@ $(BOOK)/manifest.tsv: $(CHAPTERS) $(wildcard $(CHAPTERS:.md=.mk)) src/book/manif
 	@mkdir -p $(@D)
 	src/book/manifest.sh $(CHAPTERS) > $@.tmp && mv $@.tmp $@
 
-$(BOOK_CHAPTER_PAGES): $(BOOK)/%.html: chapters/%.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) $(FIGURES) $(CHECKS) | deps
+$(BOOK_CHAPTER_PAGES): $(BOOK)/%.html: chapters/%.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) $(FIGURES) $(CHECKS) $(BOOK_PAPER_CHECKS) | deps
 	src/book/page.sh chapter $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
 
-$(BOOK)/src/index.md: $(BOOK)/manifest.tsv $(CHECKS) $(BOOK_TOOLS)
+$(BOOK)/src/index.md: $(BOOK)/manifest.tsv $(CHECKS) $(BOOK_PAPER_CHECKS) $(BOOK_TOOLS)
 	@mkdir -p $(@D)
 	src/book/index.sh $(BOOK)/manifest.tsv $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
 
 # The report page is the paper tier's report, woven from the committed paper
 # tables and figures (what the chapters quote), whatever tier the book is
 # built at: one verdict, the same as paper.md's.
-BOOK_PAPER_CHECKS := $(patsubst $(DATA)/%,data/paper/%,$(CHECKS))
 BOOK_PAPER_FIGURES := $(patsubst $(FIG)/%,figures/paper/%,$(FIGURES))
 $(BOOK)/src/paper.md: $(BOOK_PAPER_CHECKS) src/report.sh src/claims.sh chapters/claims.tsv chapters/claim-rules.tsv chapters/errata.tsv tests/paper-numbers.tsv
 	@mkdir -p $(@D)
@@ -80,6 +82,8 @@ $(BOOK)/fonts/book-math.otf: $(BOOK_MATH_FONT) | deps
 # and one with a defect of each kind the browser check must catch.
 check: book
 CHECK_TAP += $(BOOK_CHECK) src/book/test-book.sh
+# the index, the report page, paper.md and the chapter pages count the same tier
+CHECK_TAP += tests/test-book-tiers.sh
 check-book: book figures
 	@$(BOOK_CHECK)
 	@src/book/test-book.sh

@@ -109,6 +109,36 @@ lib="$fns"'
 '
 awkr() { prog=$1; shift; cat "$@" | awk -F '\t' -v nums="$nums" -v errata="${ERRATA:-chapters/errata.tsv}" -v claimtab="$claimtab" "$lib$prog"; }
 
+# ---------------------------------------------------------------- in short
+# The claims' statuses counted, then the verdict on which model explains the
+# force: the first screen of the report.
+printf '%s\n' "$claimtab" | awk -F '\t' '$1 != "" { n++; s[$5]++; if ($5 == "PASS" && $7 != "") inh++ }
+  END { printf "**In short.** %d claims of the paper, each decided below by the rule of its kind from its decisive row: %d hold", n, s["PASS"]
+        if (inh) printf " (%d of them once a misprint another claim owns is corrected)", inh
+        printf ", %d are misprints or errors of derivation (ERRATUM), %d do not hold, %d undecided", s["ERRATUM"], s["DOES NOT HOLD"], s["UNDECIDED"]
+        if (s["FAIL"] + s["NOT COMPUTED"]) printf ", %d FAIL and %d are not computed", s["FAIL"], s["NOT COMPUTED"]
+        printf ".\n\n" }'
+# ---------------------------------------------------------------- which model (the verdict)
+awkr '
+  END { loaderrata(); loadclaims(); k = 0
+    for (i = 1; i <= nc; i++) if (ck[i] == "models") {
+      if (!k++) printf "## Which model explains the simulated force?\n\n"
+      r = cev[i]
+      if (r == "-" || !(r in val)) { printf "- %s: not computed.\n", md(ctext[i]); continue }
+      # the evidence is a chi^2/dof row (its description names dof and p), or a
+      # p-value row NAME.p beside its chi^2 row NAME.chi2 (reference: the dof)
+      if (r ~ /\.p$/) { c = r; sub(/\.p$/, ".chi2", c)
+        if (!(c in val) || ref[c] <= 0) { printf "report.sh: the p-value row %s has no chi^2 row %s\n", r, c > "/dev/stderr"; exit 1 }
+        name = desc[r]; sub(/, p-value of that chi\^2.*$/, "", name); sub(/^[^:]*: /, "", name)
+        where = desc[r]; sub(/:.*$/, "", where)
+        cd = val[c] / ref[c]; nd = ref[c]; p = sprintf("%.3g", val[r]); mod = name " (" where ")"
+      } else { cd = val[r]; nd = dof(r); p = pv(r); mod = model(r) }
+      printf "- %s: **%s**. The best model is %s (`%s`): chi^2/dof %.3g over %s dof, p = %s; %s.\n", md(relabel(ctext[i])), cst[i],
+        md(relabel(mod)), r, cd, nd, p, cst[i] == "PASS" ? "it fits at p >= 0.01" : "no model fits at p >= 0.01"
+    }
+    if (k) printf "\n"
+  }' "$@"
+
 echo "## How a claim is decided"
 echo
 echo "Each claim of the paper (\`chapters/claims.tsv\`) has a kind, and the kind's rule decides it from the check rows (\`src/claims.sh\`; \`chapters/claim-rules.tsv\`). A claim's status is **PASS** (it holds; \"inherits erratum ...\" when it holds once a misprint that another claim owns is corrected), **ERRATUM** (the paper prints a form that differs from its derivation), **DOES NOT HOLD** (the rows refute the claim: a sign or trend 3 errors the other way, or a simulation whose chi^2 p-value is below 0.01), **UNDECIDED** (the rows lie within 3 errors of both answers), **FAIL** (the workbench is wrong) or **NOT COMPUTED** (its rows are not in these tables). The decisive row quoted for a claim is one whose status, under the rule, is the claim's."
@@ -129,19 +159,6 @@ awkr '
     }
   }' "$@"
 echo
-
-# ---------------------------------------------------------------- which model (the verdict)
-awkr '
-  END { loaderrata(); loadclaims(); k = 0
-    for (i = 1; i <= nc; i++) if (ck[i] == "models") {
-      if (!k++) printf "## Which model explains the simulated force?\n\n"
-      r = cev[i]
-      if (r == "-" || !(r in val)) { printf "- %s: not computed.\n", md(ctext[i]); continue }
-      printf "- %s: **%s**. The best model is %s (`%s`): chi^2/dof %.3g over %s dof, p = %s; %s.\n", md(relabel(ctext[i])), cst[i],
-        md(relabel(model(r))), r, val[r], dof(r), pv(r), cst[i] == "PASS" ? "it fits at p >= 0.01" : "no model fits at p >= 0.01"
-    }
-    if (k) printf "\n"
-  }' "$@"
 
 # ---------------------------------------------------------------- the three lists
 awkr '

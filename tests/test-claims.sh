@@ -98,6 +98,25 @@ grep -qF 'rep.modes.perp_excess.white`): ' "$tmp/paper.md" && grep -q 'perp_exce
 check $? "the transverse excess is printed with its error (1.324 +- 0.015)"
 grep -q '^- .*Fig. 1.*: \*\*DOES NOT HOLD\*\*\. The best model is .*p = .*no model fits at p >= 0.01' "$tmp/paper.md"
 check $? "the report answers which model: the best, its chi^2/dof and p, and that none fits Fig. 1"
+# Every verdict quotes its numbers, recomputed here from the rows: a chi^2/dof
+# row gives chi^2/dof, and its description the dof and p; a p-value row NAME.p
+# gives p, and its chi^2 row NAME.chi2 the chi^2 and (its reference) the dof.
+bad=$(grep '^- .*The best model is ' "$tmp/paper.md" | sed 's/.*(`\([^`]*\)`): chi^2\/dof \([^ ]*\) over \([^ ]*\) dof, p = \([^;]*\);.*/\1 \2 \3 \4/' |
+  while read -r row x n p; do
+    cat data/paper/checks/*.tsv | awk -F '\t' -v row="$row" -v x="$x" -v n="$n" -v p="$p" '
+      /^#/ { next } { v[$1] = $4; r[$1] = $5; d[$1] = $3 }
+      END { c = row; if (row ~ /\.p$/) { sub(/\.p$/, ".chi2", c); wx = v[c] / r[c]; wn = r[c]; wp = v[row] }
+            else { wx = v[row]; wn = d[row]; sub(/ dof.*$/, "", wn); sub(/^.* /, "", wn)
+                   wp = d[row]; sub(/^.*\(p = /, "", wp); sub(/\).*$/, "", wp) }
+            if (x == "" || n == "" || p == "" || sprintf("%.3g", wx) != x || wn + 0 != n + 0 || sprintf("%.3g", wp) != sprintf("%.3g", p)) print row }'
+  done | paste -sd' ')
+n=$(grep -c '^- .*The best model is ' "$tmp/paper.md")
+[ "$n" -ge 4 ] && [ -z "$bad" ]; check $? "the $n verdicts quote chi^2/dof, dof and p as their rows give them: ${bad:-all}"
+# The first screen's tally is the claims table's, counted here from its rows.
+tally=$(sed -n '/^## The paper.s claims, one by one/,/^## /p' "$tmp/paper.md" | awk -F ' \\| ' '/^\| / && $4 ~ /^\*\*/ { n++; s = $4
+    if (s ~ /^\*\*PASS\*\*/) p++; else if (s ~ /^\*\*ERRATUM\*\*/) e++; else if (s ~ /^\*\*DOES NOT HOLD\*\*/) d++; else if (s ~ /^\*\*UNDECIDED\*\*/) u++ }
+  END { printf "%d claims of the paper, each decided below by the rule of its kind from its decisive row: %d hold.*, %d are misprints or errors of derivation (ERRATUM), %d do not hold, %d undecided", n, p, e, d, u }')
+grep -q "^\*\*In short\.\*\* $tally" "$tmp/paper.md"; check $? "the report's first screen counts the claims as its table does ($tally)"
 for h in "### Misprints" "### Errors of derivation" "### Claims that do not hold"; do
   grep -qx "$h" "$tmp/paper.md"; check $? "the report has the list '$h'"
 done

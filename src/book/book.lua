@@ -442,20 +442,31 @@ end
 
 local function row_id(r) return "check-" .. r.id:gsub("[^%w_%-%.]", "-") end
 
+-- the paper tier's status beside a preview tier's: marked when it differs
+local function paper_cell(status, here)
+  if not status then return '<td class="paper-status differs" title="not in the paper tier">none</td>' end
+  return '<td class="paper-status' .. (status ~= here and ' differs" title="the paper tier differs"' or '"') .. ">"
+    .. html_escape(status) .. "</td>"
+end
+
 -- The table of check rows, as one Plain block of raw HTML around the
 -- "what" cells, which what_inlines(text) sets (their symbols as math).
-local function checks_table(rows, what_inlines)
+-- paper (optional): the paper tier's status of each row id, shown in a
+-- column of its own beside a preview tier's status.
+local function checks_table(rows, what_inlines, paper)
   local out = pandoc.List()
-  local h = { '<table class="checks">', "<thead><tr><th>status</th><th>check</th><th>paper label</th><th>what</th>"
+  local h = { '<table class="checks">', "<thead><tr><th>status</th>" .. (paper and "<th>paper tier</th>" or "")
+    .. "<th>check</th><th>paper label</th><th>what</th>"
     .. '<th class="num">computed</th><th class="num">reference</th><th class="num">tolerance</th></tr></thead><tbody>' }
   -- long check ids may break after their dots
   local function breakable(id) return (html_escape(id):gsub("%.", ".<wbr>")) end
   for _, r in ipairs(rows) do
     if r.missing then
-      h[#h + 1] = '<tr class="status-FAIL"><td class="status">FAIL</td><td colspan="6">check table ' .. html_escape(r.table) .. " is missing</td></tr>"
+      h[#h + 1] = '<tr class="status-FAIL"><td class="status">FAIL</td><td colspan="' .. (paper and 7 or 6) .. '">check table ' .. html_escape(r.table) .. " is missing</td></tr>"
     else
       h[#h + 1] = '<tr class="status-' .. html_escape(r.status) .. '" id="' .. row_id(r) .. '">'
         .. '<td class="status">' .. html_escape(r.status) .. "</td>"
+        .. (paper and paper_cell(paper[r.id], r.status) or "")
         .. "<td><code>" .. breakable(r.id) .. "</code></td><td><code>" .. html_escape(r.label) .. "</code></td>"
         .. "<td>"
       out:insert(pandoc.RawInline("html", table.concat(h, "\n")))
@@ -941,10 +952,35 @@ function Pandoc(doc)
     if #rows > 0 and here_checks then
       doc.blocks:insert(pandoc.Header(2, { pandoc.Str("Equation"), pandoc.Space(), pandoc.Str("checks") },
         pandoc.Attr("equation-checks")))
-      doc.blocks:insert(pandoc.Para({ pandoc.Str("The rows of the check tables of this chapter at the " .. quality
-        .. " tier (" .. status_counts(rows) .. "), as "), pandoc.Code("make check"),
-        pandoc.Str(" reads them; the full report is "), pandoc.Link({ pandoc.Str("paper.md") }, "paper.html"),
-        pandoc.Str(".") }))
+      -- a tier other than paper previews it: the paper tier's status of
+      -- each row stands beside it, and the page says how many differ
+      local paper = nil
+      if quality ~= "paper" then
+        local ps = {}
+        for _, p in ipairs(split_ws(meta_string(meta, "book-checks"))) do
+          ps[#ps + 1] = "data/paper/checks/" .. pandoc.path.filename(p)
+        end
+        paper = {}
+        local prows = {}
+        for _, r in ipairs(read_checks(ps)) do
+          if not r.missing then paper[r.id] = r.status; prows[#prows + 1] = r end
+        end
+        local differ = 0
+        for _, r in ipairs(rows) do
+          if not r.missing and paper[r.id] ~= r.status then differ = differ + 1 end
+        end
+        doc.blocks:insert(pandoc.Para({ pandoc.Str("The rows of the check tables of this chapter at the " .. quality
+          .. " tier (" .. status_counts(rows) .. "), as "), pandoc.Code("make check"),
+          pandoc.Str(" reads them: a preview of the paper tier, which the prose quotes (" .. status_counts(prows)
+            .. "). The column paper tier gives each row's status there; " .. differ
+            .. (differ == 1 and " row differs" or " rows differ") .. " (marked). The full report is "),
+          pandoc.Link({ pandoc.Str("paper.md") }, "paper.html"), pandoc.Str(".") }))
+      else
+        doc.blocks:insert(pandoc.Para({ pandoc.Str("The rows of the check tables of this chapter at the " .. quality
+          .. " tier (" .. status_counts(rows) .. "), as "), pandoc.Code("make check"),
+          pandoc.Str(" reads them; the full report is "), pandoc.Link({ pandoc.Str("paper.md") }, "paper.html"),
+          pandoc.Str(".") }))
+      end
       doc.blocks:insert(checks_table(rows, function(text)
         local ils = pandoc.List()
         for w in text:gmatch("%S+") do
@@ -952,7 +988,7 @@ function Pandoc(doc)
           ils:insert(pandoc.Str(w))
         end
         return notation_inlines(ils)
-      end))
+      end, paper))
     end
   end
 

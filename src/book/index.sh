@@ -23,23 +23,43 @@ echo "Then the [reproduction report](paper.html) (\`paper.md\`): every check row
 echo
 echo "## Reproduction status"
 echo
-echo "Rows of the equation-check tables in \`data/$quality/checks/\` (quality \`$quality\`; the revision is the one of the program that wrote the table), as \`make check\` reads them."
+echo "Rows of the equation-check tables of the paper tier, \`data/paper/checks/\` (the revision is the one of the program that wrote the table), as \`make check\` reads them: the tier the chapters' prose and the [reproduction report](paper.html) quote, with the same counts."
 echo "**PASS** agrees with the reference within the tolerance; **FAIL** does not; **ERRATUM** the paper's printed form disagrees with the reference; **INFO** a measured number."
 echo
-echo "| check table | chapter | revision | PASS | FAIL | ERRATUM | INFO | rows |"
-echo "|----------|------------------------------|-------|-----:|-----:|-----:|-----:|-----:|"
-for t in "$@"; do
-  name=$(basename "$t" .tsv)
-  chapter=$(awk -F '\t' -v n="$name" '{ k = split($4, c, " "); for (i = 1; i <= k; i++) if (c[i] == n) { printf "[%s](%s.html)", $2, $1; exit } }' "$manifest" | mdcell)
-  if [ -s "$t" ]; then
-    awk -F '\t' -v name="$name" -v ch="$chapter" '/^# revision:/ { rev = $0; sub(/^# revision: */, "", rev) }
-      /^#/ || $0 == "" { next } { n[$7]++; total++ }
-      END { printf "| [`%s`](paper.html#%s) | %s | `%s` | %d | %d | %d | %d | %d |\n", name, name, ch, rev, n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$t"
-  else
-    printf '| `%s` | %s | | missing | | | | |\n' "$name" "$chapter"
+# counts LINK TABLES...: one row per table (LINK yes: its name links to the
+# report's table of it), then the total
+counts() {
+  link=$1; shift
+  echo "| check table | chapter | revision | PASS | FAIL | ERRATUM | INFO | rows |"
+  echo "|----------|------------------------------|-------|-----:|-----:|-----:|-----:|-----:|"
+  for t in "$@"; do
+    name=$(basename "$t" .tsv)
+    chapter=$(awk -F '\t' -v n="$name" '{ k = split($4, c, " "); for (i = 1; i <= k; i++) if (c[i] == n) { printf "[%s](%s.html)", $2, $1; exit } }' "$manifest" | mdcell)
+    if [ -s "$t" ]; then
+      awk -F '\t' -v name="$name" -v ch="$chapter" -v link="$link" '/^# revision:/ { rev = $0; sub(/^# revision: */, "", rev) }
+        /^#/ || $0 == "" { next } { n[$7]++; total++ }
+        END { printf "| %s | %s | `%s` | %d | %d | %d | %d | %d |\n", link == "yes" ? sprintf("[`%s`](paper.html#%s)", name, name) : sprintf("`%s`", name), ch, rev, n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$t"
+    else
+      printf '| `%s` | %s | | missing | | | | |\n' "$name" "$chapter"
+    fi
+  done
+  if [ $# -gt 1 ]; then
+    cat "$@" 2> /dev/null | awk -F '\t' '/^#/ || $0 == "" { next } { n[$7]++; total++ }
+      END { printf "| **all** | | | %d | %d | %d | %d | %d |\n", n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }'
   fi
-done
-if [ $# -gt 1 ]; then
-  awk -F '\t' '/^#/ || $0 == "" { next } { n[$7]++; total++ }
-    END { printf "| **all** | | | %d | %d | %d | %d | %d |\n", n["PASS"], n["FAIL"], n["ERRATUM"], n["INFO"], total }' "$@"
+}
+paper=""
+for t in "$@"; do paper="$paper data/paper/checks/$(basename "$t")"; done
+# shellcheck disable=SC2086
+counts yes $paper
+if [ "$quality" != paper ] && [ $# -gt 0 ]; then
+  echo
+  echo "### The $quality tier, a preview"
+  echo
+  # shellcheck disable=SC2086
+  differ=$( { cat $paper; echo "@@tier"; cat "$@"; } 2> /dev/null | awk -F '\t' '$0 == "@@tier" { q = 1; next }
+    /^#/ || $0 == "" { next } !q { s[$1] = $7; next } ($1 in s) && s[$1] != $7 { d++ } END { print d + 0 }')
+  echo "This book was built at the \`$quality\` tier: its figures and the check tables woven into the chapters are that tier's, shorter runs that preview the paper tier.  Their rows, from \`data/$quality/checks/\`; a chapter's table shows each row's paper-tier status beside its $quality one, and $differ rows differ in status between the two tiers."
+  echo
+  counts no "$@"
 fi
