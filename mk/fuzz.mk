@@ -63,12 +63,14 @@ endef
 comma := ,
 $(foreach s,$(FUZZ_LIBSRC),$(eval $(call fuzz_compile_rule,$(s))))
 
-$(FUZZ_DIR)/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz.h $(FUZZ_LIBOBJ) $(TANGLED_H) | fuzz-deps
+# A harness #includes a tangled program (ed_main.c, repro_main.c).
+FUZZ_MAINS := $(filter %_main.c,$(TANGLED_C))
+$(FUZZ_DIR)/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz.h $(FUZZ_LIBOBJ) $(TANGLED_H) $(FUZZ_MAINS) | fuzz-deps
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -Isrc -I$(B)/src -Itests/fuzz $< $(filter-out $(FUZZ_DIR)/obj/ed_main.o,$(FUZZ_LIBOBJ)) -lgsl -lgslcblas -lm -lz -o $@
 
 # The replay programs: the same harnesses, gcc, the build's flags (SAN=1 too).
-$(FUZZ_DIR)/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(B)/libwb.a $(TANGLED_H)
+$(FUZZ_DIR)/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(B)/libwb.a $(TANGLED_H) $(FUZZ_MAINS)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Itests/fuzz $(CFLAGS) $(LDFLAGS) tests/fuzz/replay.c $< $(B)/libwb.a $(LDLIBS) -o $@
 
