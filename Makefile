@@ -186,7 +186,7 @@ BENCH :=
 # Extra test commands (executables, no arguments; settings by exported
 # variables, and WB_BIN, the programs' folder, as for the cmocka drivers),
 # each writing TAP lines on stdout (run by make check).
-CHECK_TAP := tests/test-lint.sh tests/test-revision.sh tests/test-params.sh tests/test-template.sh tests/test-stamp-table.sh tests/test-claims.sh
+CHECK_TAP := tests/test-lint.sh tests/test-revision.sh tests/test-params.sh tests/test-template.sh tests/test-stamp-table.sh tests/test-claims.sh tests/test-course.sh
 include $(wildcard chapters/*.mk)
 # Workbench-wide parts that are not chapters (the woven book, ...).
 include $(wildcard mk/*.mk)
