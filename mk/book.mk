@@ -4,7 +4,8 @@
 # $(DATA), $(FIG), $(QUALITY), $(CHAPTERS), $(FIGURES) and $(CHECKS) come
 # from it.
 #
-#   make book        $(B)/book/index.html, one page per chapter, paper.html
+#   make book        $(B)/book/index.html, one page per chapter, paper.html,
+#                    guide.html (instructor/README.md)
 #   make check-book  build the book and run only its browser check (TAP)
 #
 # A chapter's check tables are the checks/NAME.tsv its chapters/NN-slug.mk
@@ -23,7 +24,7 @@ BOOK_MATH_FONT ?= /usr/share/fonts/opentype/stix-word/STIXMath-Regular.otf
 BOOK := $(B)/book
 BOOK_TOOLS := $(wildcard src/book/*)
 BOOK_CHAPTER_PAGES := $(patsubst chapters/%.md,$(BOOK)/%.html,$(CHAPTERS))
-BOOK_PAGES := $(BOOK)/index.html $(BOOK_CHAPTER_PAGES) $(BOOK)/paper.html
+BOOK_PAGES := $(BOOK)/index.html $(BOOK_CHAPTER_PAGES) $(BOOK)/paper.html $(BOOK)/guide.html
 BOOK_ASSETS := $(BOOK)/book.css $(BOOK)/book-check.js $(BOOK)/fonts/book-math.otf
 # check-book.sh takes the book folder from WB_BOOK (a CHECK_TAP entry is one
 # word: the Makefile's foreach splits entries at spaces) and the pages from
@@ -47,7 +48,7 @@ $(BOOK_CHAPTER_PAGES): $(BOOK)/%.html: chapters/%.md $(BOOK)/manifest.tsv $(BOOK
 
 $(BOOK)/src/index.md: $(BOOK)/manifest.tsv $(CHECKS) $(BOOK_TOOLS)
 	@mkdir -p $(@D)
-	src/book/index.sh $(BOOK)/manifest.tsv $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
+	BOOK_GUIDE=guide.html src/book/index.sh $(BOOK)/manifest.tsv $(QUALITY) $(CHECKS) > $@.tmp && mv $@.tmp $@
 
 # The report page is the paper tier's report, woven from the committed paper
 # tables and figures (what the chapters quote), whatever tier the book is
@@ -60,6 +61,10 @@ $(BOOK)/src/paper.md: $(BOOK_PAPER_CHECKS) src/report.sh src/claims.sh chapters/
 
 $(BOOK)/index.html: $(BOOK)/src/index.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
 	src/book/page.sh index $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
+
+# The instructor's guide, a page linked from the index.
+$(BOOK)/guide.html: instructor/README.md $(CHAPTERS) $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
+	src/book/page.sh guide $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)
 
 $(BOOK)/paper.html: $(BOOK)/src/paper.md $(BOOK)/manifest.tsv $(BOOK_TOOLS) | deps
 	src/book/page.sh report $< $@ $(BOOK)/manifest.tsv $(FIG) $(DATA)/checks $(QUALITY)

@@ -24,7 +24,8 @@
 #   - a page the self-check did not run on, a missing screenshot, a page not
 #     reachable from index.html by links.
 # BOOKDIR defaults to $WB_BOOK (set by mk/book.mk), else build/book; the
-# pages to index.html, the chapters of BOOKDIR/manifest.tsv and paper.html.
+# pages to index.html, the chapters of BOOKDIR/manifest.tsv, paper.html and
+# guide.html (the instructor's guide) when the book has it.
 # The DOM dumps and browser logs go to BOOKDIR/../book-check/.  CHROMIUM
 # names the browser (default chromium); BOOK_JOBS the pages run at once (4);
 # BOOK_TIMEOUT the seconds one browser run may take (180: a loaded machine).
@@ -67,6 +68,7 @@ if [ $# -eq 0 ]; then
   fi
   # shellcheck disable=SC2046 # slugs are file names without spaces
   set -- "$book/index.html" $(cut -f1 "$book/manifest.tsv" | sed "s|^|$book/|; s|\$|.html|") "$book/paper.html"
+  [ ! -f "$book/guide.html" ] || set -- "$@" "$book/guide.html"
 fi
 domdir=$(dirname "$book")/book-check
 screens=$book/screens

@@ -20,6 +20,11 @@ echo
 awk -F '\t' '{ printf "- [%s](%s.html)  \n  %s\n", $2, $1, $3 }' "$manifest"
 echo
 echo "Then the [reproduction report](paper.html) (\`paper.md\`): every check row of every chapter, and the errata."
+# BOOK_GUIDE: the page of the instructor's guide, when the book has one.
+if [ -n "${BOOK_GUIDE:-}" ]; then
+  echo
+  echo "To teach from it: the [instructor's guide]($BOOK_GUIDE) (\`instructor/README.md\`), a six-week course with two shorter paths."
+fi
 echo
 echo "## Reproduction status"
 echo

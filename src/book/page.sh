@@ -1,7 +1,8 @@
 #!/bin/sh
 # page.sh KIND SOURCE.md OUT.html MANIFEST FIGDIR CHECKDIR QUALITY -- weave one
 # page of the book with pandoc (MathML, template page.html, filter book.lua).
-#   KIND      chapter, index or report
+#   KIND      chapter, index, report or guide (the instructor's guide, a
+#             page after the index, outside the chapters' reading order)
 #   MANIFEST  the table of contents written by manifest.sh: gives the page
 #             order (index, the chapters, the report) for prev/next links
 #             and, for a chapter, the names of its check tables
@@ -18,6 +19,7 @@ book=$(dirname "$out")
 
 # The reading order: index, chapters in file order, the report.
 order=$( { printf 'index\tContents\n'; cut -f1,2 "$manifest"; printf 'paper\tReproduction report\n'; } )
+[ "$kind" != guide ] || order=$(printf "index\tContents\n%s\tInstructor's guide\n" "$slug")
 nav=$(printf '%s\n' "$order" | awk -F '\t' -v s="$slug" '
   { slug[NR] = $1; title[NR] = $2; if ($1 == s) at = NR }
   END { if (!at) exit 1
