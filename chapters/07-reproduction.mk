@@ -252,3 +252,86 @@ plan: $(REPRO)
 	@test -n "$(ERR)" || { echo "make plan: give the target error, e.g. make plan ERR=5e-4" >&2; exit 2; }
 	$(REPRO) plan --tier $(QUALITY) --target-error $(ERR)
 CHECK_TAP += tests/test-repro-plan.sh
+
+# make figures ERR=E (quick tier): the figures of Figs. 1 and 2, the second
+# alpha and the 3D boxes again, every realization run to a target error
+# (ed --target-error, Section @sec:rep-cost) so that the merged point has the
+# error E on the quantity its figure plots: f1^(c) = (f1 - f2)/2 (target
+# 2 E sqrt(R) on f1_minus_f2 for R realizations), f1 (E sqrt(R)), f3^(c) =
+# (2/3) f3_minus_f12 (1.5 E sqrt(R)).  The price comes first: repro plan of
+# the tier's own runs (made as usual), printed for these boxes; each run's
+# ceiling is REP_ERR_SAFETY times its planned collisions per particle, so a
+# run never runs away (a ceiling reached: exit 3 of ed, accepted, and said
+# by the summaries and the figure).  Everything goes to data/quick/errE/,
+# figures/quick/errE/: the quick tier itself stays as it is.
+REP_ERR_SAFETY := 3
+ifneq ($(ERR),)
+REP_ERR_OK := $(if $(or $(findstring ',$(ERR)),$(word 2,$(ERR))),0,$(shell awk -v e='$(ERR)' 'BEGIN { print (e ~ /^[+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$$/ && e + 0 > 0 && e + 0 <= 1000) ? 1 : 0 }'))
+ifneq ($(REP_ERR_OK),1)
+$(error ERR=$(ERR) is outside the valid range 0 < ERR <= 1000: the target error of each figure's quantity, for example make figures ERR=5e-4)
+endif
+ifeq ($(QUALITY),quick)
+REP_ERR_DIR := $(DATA)/err$(ERR)
+REP_ERR_GP := $(DATA)/gp/err$(ERR)
+REP_ERR_FIG := $(FIG)/err$(ERR)
+rep_err_each = $(shell awk 'BEGIN { printf "%.6g", $(1) * $(ERR) * sqrt($(words $(2))) }')
+REP_ERR_E1 := $(call rep_err_each,2,$(REP_SEEDS1_quick))
+REP_ERR_E2 := $(call rep_err_each,1,$(REP_SEEDS2_quick))
+REP_ERR_E3 := $(call rep_err_each,1.5,$(REP_SEEDS3_quick))
+
+# rep_box_err GROUP NAME SEEDS ED-ARGUMENTS ESTIMATE E' QUANTITY: the
+# realizations of one box to the target E' on ESTIMATE each, and their merge,
+# errE/ed/GROUP/NAME.tsv, headed by the target E on QUANTITY.
+define rep_box_err
+REP_ERR_SUMMARIES_$(1) += $(REP_ERR_DIR)/ed/$(1)/$(2).tsv
+$(foreach s,$(3),$(REP_ERR_DIR)/ed/$(1)/runs/$(2)_s$(s).tsv): $(REP_ERR_DIR)/ed/$(1)/runs/$(2)_s%.tsv: $(REP_ED) $(REP_ERR_DIR)/plan.tsv
+	@mkdir -p $$(@D)
+	c=$$$$(awk -F '\t' '$$$$1 == "$(1)" && $$$$2 == "$(2)" { printf "%.0f", $(REP_ERR_SAFETY) * $$$$8 }' $(REP_ERR_DIR)/plan.tsv); \
+	test -n "$$$$c" || { echo "make figures ERR=$(ERR): $(1)/$(2) is not in $(REP_ERR_DIR)/plan.tsv" >&2; exit 1; }; \
+	$(REP_ED) $(4) --target-error $(5)=$(6) --collisions-per-particle $$$$c --seed $$* --quality $(QUALITY) --progress 0 --out $$@ > /dev/null || test $$$$? = 3
+$(REP_ERR_DIR)/ed/$(1)/$(2).tsv: $(foreach s,$(3),$(REP_ERR_DIR)/ed/$(1)/runs/$(2)_s$(s).tsv)
+	{ echo "# target error: $(ERR) ($(7), merged over $(words $(3)) realizations; make figures ERR=$(ERR))"; $(REP_ED) merge $$^; } > $$@.tmp && mv $$@.tmp $$@
+endef
+
+REP_ERR_Q1 := f1^(c) = (f1 - f2)/2
+REP_2DE = --d 2 --alpha $(1) --density $(REP_DENSITY) --L1 $(2) --L2 $(3) --transient $(REP_T)
+$(foreach h,$(REP_FIG1_L2),$(foreach l,$(sort $(REP_FIG1_L1_quick) $(h)),\
+  $(eval $(call rep_box_err,fig1,a$(REP_ALPHA)_$(l)x$(h),$(REP_SEEDS1_quick),$(call REP_2DE,$(REP_ALPHA),$(l),$(h)),f1_minus_f2,$(REP_ERR_E1),$(REP_ERR_Q1)))))
+$(foreach l,$(REP_FIG1_BEYOND),\
+  $(eval $(call rep_box_err,fig1,a$(REP_ALPHA)_$(l)x1,$(REP_SEEDS1_quick),$(call REP_2DE,$(REP_ALPHA),$(l),1),f1_minus_f2,$(REP_ERR_E1),$(REP_ERR_Q1))))
+$(foreach l,$(sort $(REP_ALPHA2_L1) 1),\
+  $(eval $(call rep_box_err,alpha2,a$(REP_ALPHA2)_$(l)x1,$(REP_SEEDS1_quick),$(call REP_2DE,$(REP_ALPHA2),$(l),1),f1_minus_f2,$(REP_ERR_E1),$(REP_ERR_Q1))))
+$(foreach a,1 $(REP_ALPHA),$(foreach l,$(REP_FIG2_L_quick),\
+  $(eval $(call rep_box_err,fig2,a$(a)_$(l)x$(l),$(REP_SEEDS2_quick),$(call REP_2DE,$(a),$(l),$(l)),f1,$(REP_ERR_E2),f1))\
+  $(eval $(call rep_box_err,fig2,a$(a)_$(shell awk "BEGIN { print 2 * $(l) }")x$(l),$(REP_SEEDS2_quick),$(call REP_2DE,$(a),$(shell awk "BEGIN { print 2 * $(l) }"),$(l)),f1,$(REP_ERR_E2),f1))))
+$(foreach l,$(sort $(REP_3D_L3_quick) $(REP_3D_L)),\
+  $(eval $(call rep_box_err,box3d,a$(REP_ALPHA)_$(REP_3D_L)x$(REP_3D_L)x$(l),$(REP_SEEDS3_quick),\
+    --d 3 --alpha $(REP_ALPHA) --density $(REP_DENSITY) --L1 $(REP_3D_L) --L2 $(REP_3D_L) --L3 $(l) --transient $(REP_T3),\
+    f3_minus_f12,$(REP_ERR_E3),f3^(c) = (2/3) (f3 - (f1 + f2)/2))))
+
+# The price first: the plan of the tier's own runs, for these boxes.
+REP_ERR_GROUPS := fig1 fig2 alpha2 box3d
+$(REP_ERR_DIR)/plan.tsv: $(REPRO) $(foreach g,$(REP_ERR_GROUPS),$(REP_SUMMARIES_$(g)))
+	@mkdir -p $(@D)
+	$(REPRO) plan --tier quick --ed $(DATA)/ed --target-error $(ERR) --out $@ > /dev/null
+	@awk -F '\t' '!/^#/ && $$1 ~ /^($(subst $(REP_SPACE),|,$(REP_ERR_GROUPS)))$$/ { n++; t += $$9; printf "  %s/%s: %d x %.0f collisions per particle, %.3g CPU minutes\n", $$1, $$2, $$4, $$8, $$9 } \
+	  END { printf "make figures ERR=$(ERR): %d boxes to an error $(ERR), about %.3g CPU minutes at the speed of the quick runs (each run stops at its target, at most %g x its price)\n", n, t, $(REP_ERR_SAFETY) }' $@
+
+$(REP_ERR_DIR)/repro_fig1.tsv $(REP_ERR_GP)/repro_fig1.gp &: $(REPRO) $(REP_ERR_SUMMARIES_fig1)
+	@mkdir -p $(REP_ERR_GP) $(REP_ERR_FIG)
+	$(REPRO) fig1 --quality $(QUALITY) --dir $(REP_ERR_DIR)/ed/fig1 --n 36 --out $(REP_ERR_DIR)/repro_fig1.tsv --gp $(REP_ERR_GP)/repro_fig1.gp --fig $(REP_ERR_FIG)/repro_fig1
+$(REP_ERR_DIR)/repro_alpha2.tsv $(REP_ERR_GP)/repro_alpha2.gp &: $(REPRO) $(REP_ERR_SUMMARIES_alpha2)
+	@mkdir -p $(REP_ERR_GP) $(REP_ERR_FIG)
+	$(REPRO) fig1 --quality $(QUALITY) --dir $(REP_ERR_DIR)/ed/alpha2 --alpha $(REP_ALPHA2) --n 36 --out $(REP_ERR_DIR)/repro_alpha2.tsv --gp $(REP_ERR_GP)/repro_alpha2.gp --fig $(REP_ERR_FIG)/repro_alpha2
+$(REP_ERR_DIR)/repro_fig2.tsv $(REP_ERR_GP)/repro_fig2.gp &: $(REPRO) $(REP_ERR_SUMMARIES_fig2)
+	@mkdir -p $(REP_ERR_GP) $(REP_ERR_FIG)
+	$(REPRO) fig2 --quality $(QUALITY) --dir $(REP_ERR_DIR)/ed/fig2 --out $(REP_ERR_DIR)/repro_fig2.tsv --gp $(REP_ERR_GP)/repro_fig2.gp --fig $(REP_ERR_FIG)/repro_fig2
+$(REP_ERR_DIR)/repro_box3d.tsv $(REP_ERR_GP)/repro_box3d.gp &: $(REPRO) $(REP_ERR_SUMMARIES_box3d)
+	@mkdir -p $(REP_ERR_GP) $(REP_ERR_FIG)
+	$(REPRO) box3d --quality $(QUALITY) --dir $(REP_ERR_DIR)/ed/box3d --out $(REP_ERR_DIR)/repro_box3d.tsv --gp $(REP_ERR_GP)/repro_box3d.gp --fig $(REP_ERR_FIG)/repro_box3d
+FIGURES += $(patsubst %,$(REP_ERR_FIG)/repro_%.png,fig1 alpha2 fig2 box3d)
+else ifneq ($(filter figures,$(or $(MAKECMDGOALS),all)),)
+$(error ERR=$(ERR) with QUALITY=$(QUALITY): make figures ERR=E runs the quick tier to a target; the paper tier's runs are remade only by make paper-data (make plan ERR=$(ERR) QUALITY=paper prices them))
+endif
+endif
+CHECK_TAP += tests/test-figures-err.sh
