@@ -13,6 +13,8 @@
 #     summaries (Fig. 2: f1_err; Fig. 1: (f1 - f2)/2 of the rectangles);
 #   - without ERR afterwards nothing runs again and no command stamp of the
 #     tier changes;
+#   - ed merge of realizations run to a target keeps the target (two do not
+#     merge) and the worst target_stop, and says both in a comment line;
 #   - ERR=0, ERR=-1, ERR=abc: one line naming ERR, its value and the valid
 #     range, exit 2;
 #   - the quick tier's own figure data (when made) state the error of their
@@ -105,6 +107,25 @@ for bad in 0 -1 abc; do
   if [ $rc = 2 ] && [ "$(wc -l < "$tmp/errs")" = 1 ] && grep -q "ERR=$bad is outside the valid range 0 < ERR <= 1000" "$tmp/errs"; then ok "ERR=$bad is refused: $(cat "$tmp/errs")"
   else nok "ERR=$bad: exit $rc, $(head -c 300 "$tmp/errs")"; fi
 done
+
+# ed merge of realizations run to a target: the target is a parameter (two
+# targets do not merge), target_stop the worst of theirs (a mean would be 1)
+ed=$WB_BIN/ed
+run="--alpha 0.85 --L1 1 --L2 1 --transient 50 --quiet --target-error f1=0.005"
+# shellcheck disable=SC2086
+$ed $run --seed 1 --collisions-per-particle 400 --out "$tmp/t1.tsv" > /dev/null 2>&1
+# shellcheck disable=SC2086
+$ed $run --seed 2 --collisions-per-particle 100000 --out "$tmp/t2.tsv" > /dev/null 2>&1
+# shellcheck disable=SC2086
+$ed ${run%=0.005}=0.006 --seed 3 --collisions-per-particle 100000 --out "$tmp/t3.tsv" > /dev/null 2>&1
+is "a realization stopped by its ceiling, one that met the target" "$(val target_stop "$tmp/t1.tsv") $(val target_stop "$tmp/t2.tsv")" "2 0"
+$ed merge "$tmp/t1.tsv" "$tmp/t2.tsv" > "$tmp/t12.tsv"
+is "their merge keeps the worst target_stop" "$(val target_stop "$tmp/t12.tsv")" 2
+is "... and their target_error" "$(val target_error "$tmp/t12.tsv")" 0.0050000000000000001
+grep -q '^# target error: 0.005 per realization (ed --target-error); achieved: f1_err .* merged, the target met by 1 of 2 realizations$' "$tmp/t12.tsv"
+check $? "... and says it above the summary: $(grep '^#' "$tmp/t12.tsv")"
+$ed merge "$tmp/t1.tsv" "$tmp/t3.tsv" > "$tmp/out" 2> "$tmp/errs"; rc=$?
+check $([ $rc = 2 ] && [ ! -s "$tmp/out" ] && grep -q 'differ in target_error' "$tmp/errs" && echo 0 || echo 1) "realizations of two targets do not merge: $(cat "$tmp/errs")"
 
 # the quick tier's own figures, when made: the same statement, from its summaries
 q=data/quick
