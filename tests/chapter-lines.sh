@@ -10,6 +10,11 @@
 #              fixture chapter whose counts are known by hand.  The table
 #              (--table) is written to $WB_LINES (make check: build/chapter-lines.md)
 #              and the TAP lines are checked against it.
+#              Then the table of CHAPTERS.md (WB_CHAPTERS_MD) headed "physics
+#              path, before and after the plumbing moved to Part II": its
+#              "after" columns are the Part I counts now, its "before" columns
+#              those of the chapters at commit 94feada (read with git show;
+#              outside a git checkout, a SKIP line), and its total row the sum.
 #   --table    the counts as a Markdown table, one row per chapter and a total
 #   --tsv      the same, tab-separated: chapter part prose_lines prose_words code_lines
 #
@@ -87,6 +92,40 @@ table() { # table FILE...: the Markdown table
       tp1 += p1; tw1 += w1; tc1 += c1; tp2 += $3; tc2 += $5
     }
     END { printf "| all | %d | %d | %d | %.2f | %d | %d |\n", tp1, tw1, tc1, (tp1 ? tc1 / tp1 : 0), tp2, tc2 }'
+}
+
+# moved TABLE BEFORE.tsv AFTER.tsv: the rows of the before-and-after table
+# (chapter | before prose | before code | after prose | after code) that
+# disagree with the Part I counts of BEFORE.tsv and AFTER.tsv (--tsv output),
+# one per line; a chapter of either without a row, a row without a chapter,
+# and a total row that is not the sum count too.  Nothing when all agree.
+moved() {
+  awk -F '\t' -v tab="$1" '
+    FILENAME != tab && $2 == "I" { k = (FNR == NR) ? "b" : "a"; p[k, $1 + 0] = $3; c[k, $1 + 0] = $5; ch[$1 + 0] = 1; next }
+    FILENAME != tab { next }
+    /^\| *[0-9]+ *\|/ || /^\| *all *\|/ {
+      split($0, f, "|"); for (i = 2; i <= 6; i++) gsub(/ /, "", f[i])
+      if (f[2] == "all") { all = f[3] "/" f[4] "/" f[5] "/" f[6]; next }
+      n = f[2] + 0; row[n] = f[3] "/" f[4] "/" f[5] "/" f[6]
+    }
+    END {
+      for (n in ch) {
+        want = p["b", n] + 0 "/" c["b", n] + 0 "/" p["a", n] + 0 "/" c["a", n] + 0
+        split(want, w, "/"); for (i = 1; i <= 4; i++) sum[i] += w[i]
+        if (!(n in row)) print "chapter " n ": no row (want " want ")"
+        else if (row[n] != want) print "chapter " n ": the table says " row[n] ", the chapters " want
+      }
+      for (n in row) if (!(n in ch)) print "chapter " n ": a row, but no such chapter"
+      tot = sum[1] + 0 "/" sum[2] + 0 "/" sum[3] + 0 "/" sum[4] + 0
+      if (all != tot) print "the total row says " all ", the sum is " tot
+    }' "$2" "$3" "$1"
+}
+
+# the before-and-after table of CHAPTERS.md (FILE): its lines, header to last row
+moved_table() {
+  awk '/physics path, before and after the plumbing moved to Part II/ { on = 1; next }
+       on && /^\|/ { print; seen = 1; next }
+       on && seen { exit }' "$1"
 }
 
 mode=tap
@@ -173,5 +212,31 @@ done
 tot=$(awk -F '|' '$2 ~ /all/ { gsub(/ /, ""); print $3 "/" $5 "/" $7 "/" $8 }' "$tmp/table.md")
 sum=$(awk -F '\t' '$2 == "I" { p += $3; c += $5 } $2 == "II" { q += $3; d += $5 } END { print p "/" c "/" q "/" d }' "$tmp/counts.tsv")
 is "the table's total row is the sum of its chapters ($sum)" "$tot" "$sum"
+
+# The before-and-after table of CHAPTERS.md: first on a fixture, where one
+# number is wrong and must be found.
+printf '09\tI\t5\t50\t9\n09\tII\t1\t2\t3\n' > "$tmp/before.tsv"
+printf '09\tI\t4\t40\t2\n09\tII\t2\t12\t10\n' > "$tmp/after.tsv"
+printf '| chapter | a | b | c | d |\n|---|---:|---:|---:|---:|\n| 9 | 5 | 9 | 4 | 2 |\n| all | 5 | 9 | 4 | 2 |\n' > "$tmp/good.md"
+sed 's/| 9 | 5 | 9 | 4 | 2 |/| 9 | 5 | 9 | 4 | 3 |/' "$tmp/good.md" > "$tmp/bad.md"
+is "fixture: a before-and-after table that agrees" "$(moved "$tmp/good.md" "$tmp/before.tsv" "$tmp/after.tsv")" ""
+is "fixture: a wrong after-count is found" "$(moved "$tmp/bad.md" "$tmp/before.tsv" "$tmp/after.tsv" | head -1)" \
+  "chapter 9: the table says 5/9/4/3, the chapters 5/9/4/2"
+md=${WB_CHAPTERS_MD:-CHAPTERS.md}
+moved_table "$md" > "$tmp/moved.md"
+if [ ! -s "$tmp/moved.md" ]; then
+  nok "$md has the table \"physics path, before and after the plumbing moved to Part II\""
+elif git cat-file -e 94feada 2> /dev/null; then
+  mkdir "$tmp/94feada"
+  for f in $(git ls-tree --name-only 94feada chapters/ | grep '\.md$'); do
+    git show "94feada:$f" > "$tmp/94feada/$(basename "$f")"
+  done
+  tsv "$tmp"/94feada/*.md > "$tmp/before.tsv"
+  tsv chapters/*.md > "$tmp/after.tsv"
+  bad=$(moved "$tmp/moved.md" "$tmp/before.tsv" "$tmp/after.tsv" | paste -sd ';' -)
+  is "$md: the physics path before (94feada) and after the plumbing moved, as the chapters count it${bad:+: $bad}" "$bad" ""
+else
+  skip "not a git checkout with commit 94feada: the before-and-after table of $md is not checked"
+fi
 echo "# prose and code lines per chapter (tests/chapter-lines.sh --table${lines:+, written to $lines}):"
 sed 's/^/# /' "$tmp/table.md"
