@@ -467,8 +467,8 @@ local function checks_table(rows, what_inlines, paper)
       h[#h + 1] = '<tr class="status-' .. html_escape(r.status) .. '" id="' .. row_id(r) .. '">'
         .. '<td class="status">' .. html_escape(r.status) .. "</td>"
         .. (paper and paper_cell(paper[r.id], r.status) or "")
-        .. "<td><code>" .. breakable(r.id) .. "</code></td><td><code>" .. html_escape(r.label) .. "</code></td>"
-        .. "<td>"
+        .. "<td class=\"check-id\"><code>" .. breakable(r.id) .. "</code></td><td class=\"check-label\"><code>" .. html_escape(r.label) .. "</code></td>"
+        .. "<td class=\"check-what\">"
       out:insert(pandoc.RawInline("html", table.concat(h, "\n")))
       out:extend(what_inlines(r.what))
       h = { "</td><td class=\"num\">" .. html_escape(fmt_num(r.computed))
