@@ -91,6 +91,13 @@ for bad in half nan negerr empty; do
   rm d/"$bad".tsv
 done
 cmp -s r.tsv r.before && ok "... and repro's earlier --out is as it was" || nok "repro's earlier --out was overwritten"
+# a whole summary that describes no box: no d (every reader takes d as an integer), d = 4, alpha 0, no L2
+for cut in "nod:^d	" "d4:s/^d	.*/d	4/" "alpha0:s/^alpha	.*/alpha	0/" "noL2:^L2	"; do
+  name=${cut%%:*} how=${cut#*:}
+  case $how in s/*) sed "$how" d/b.tsv > "d/$name.tsv" ;; *) grep -v "$how" d/b.tsv > "d/$name.tsv" ;; esac
+  refuses "repro with a summary of no box ($name): named, with the reason" "^repro fig2: --dir: d/$name.tsv is not a summary of an ed box" "$repro" fig2 --dir d --out r.tsv
+  rm "d/$name.tsv"
+done
 cp d/a.tsv d/a-copy.tsv
 refuses "repro with two summaries of one box" "d/a-copy.tsv and d/a.tsv are summaries of one box\|d/a.tsv and d/a-copy.tsv are summaries of one box" "$repro" fig2 --dir d --out r.tsv
 rm d/a-copy.tsv

@@ -1,8 +1,9 @@
-/* fuzz_repro.c -- libFuzzer harness: repro's validation of what it reads
- * (issue 29): its folder reader (wb_summary_glob_ex over DIR/x.tsv, the
- * strict wb_summary_parse behind it), its refusal of two summaries of one
- * box (rep_same_box) and its check of a modes table's rows (wb_table_read,
- * rep_sf_init, modes_fault) -- the functions of repro_main.c (chapter 7),
+/* fuzz_repro.c -- libFuzzer harness: repro's validation of what it reads:
+ * its folder reader (wb_summary_glob_ex over DIR/x.tsv, the strict
+ * wb_summary_parse behind it), its refusal of two summaries of one box
+ * (rep_same_box) and of a summary that describes no box (rep_box_fault),
+ * and its check of a modes table's rows (wb_table_read, rep_sf_init,
+ * modes_fault) -- the functions of repro_main.c (chapter 7),
  * included with its main renamed.  Input: up to three summaries and one
  * modes table, separated by form feeds ('\f'); the summaries go to DIR/0..2.tsv,
  * the table to DIR/k/m.tsv.  What is accepted must hold what the checks
@@ -80,7 +81,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         for (long i = 0; i < j; i++) (void)rep_same_box(&s[i], &s[j]);
     }
-    if (n > 0 && nf == 4) {                        /* the modes table, checked as load_modes does */
+    /* repro's load refuses a summary that does not describe a box (rep_box_fault): the
+     * modes table is read only beside one that does */
+    if (n > 0 && nf == 4 && !rep_box_fault(&s[0])) {                        /* the modes table, checked as load_modes does */
         rep_sf_box b;
         memset(&b, 0, sizeof b);
         path_of(p, sizeof p, 3);
