@@ -106,3 +106,6 @@ mkdir -p d/k
 "$ed" merge m1.tsv m2.tsv > d/k/a.tsv
 awk -F '\t' -v OFS='\t' '!/^#/ && !done { $4 = "nan"; done = 1 } { print }' d/k/a.tsv > d/k/a.x && mv d/k/a.x d/k/a.tsv
 refuses "repro with a modes table holding NaN" "d/k/a.tsv" "$repro" modes --dir d --out r.tsv
+"$ed" merge m1.tsv m2.tsv > d/k/a.tsv
+awk -F '\t' -v OFS='\t' '!/^#/ && !done { $1 = "4.4e12"; done = 1 } { print }' d/k/a.tsv > d/k/a.x && mv d/k/a.x d/k/a.tsv
+refuses "repro with a modes table whose wave vector is not integers (n_1 = 4.4e12): the file and the row" "d/k/a.tsv', row 1: a wave vector n" "$repro" modes --dir d --out r.tsv
