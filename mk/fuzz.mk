@@ -86,7 +86,9 @@ fuzz: $(addprefix $(FUZZ_DIR)/fuzz-,$(FUZZ_TARGETS))
 	    $(FUZZ_DIR)/corpus-$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t > $(FUZZ_DIR)/$$t.log 2>&1 || rc=$$?; \
 	  done_line=$$(grep -E '^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE|INITED)' $(FUZZ_DIR)/$$t.log | tail -n 1 || true); \
 	  execs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_DIR)/$$t.log); \
+	  secs=$$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' $(FUZZ_DIR)/$$t.log); \
+	  [ -n "$$secs" ] || secs=$$(awk -v n="$$execs" '/^stat::average_exec_per_sec:/ && $$2 > 0 { printf "about %.0f", n / $$2 }' $(FUZZ_DIR)/$$t.log); \
 	  crashes=$$(find $(FUZZ_DIR) -maxdepth 1 -name "crash-$$t-*" | wc -l); \
 	  cov=$$(echo "$$done_line" | sed -n 's/.*cov: \([0-9]*\).*ft: \([0-9]*\).*corp: \([0-9]*\).*/\1 edges, \2 features, \3 corpus inputs/p'); \
-	  echo "fuzz: $$t: $${execs:-?} executions in $(FUZZ_SECONDS) s, $${cov:-? coverage}, $$crashes crash files, exit $$rc (log $(FUZZ_DIR)/$$t.log)"; \
+	  echo "fuzz: $$t: $${execs:-?} executions in $${secs:-?} s (of $(FUZZ_SECONDS)), $${cov:-? coverage}, $$crashes crash files, exit $$rc (log $(FUZZ_DIR)/$$t.log)"; \
 	done
