@@ -238,6 +238,29 @@ paper-data-runs: $(REP_ALL_SUMMARIES)
 	@mv $(REP_MANIFEST).tmp $(REP_MANIFEST)
 	@echo "paper-data: $(words $(REP_ALL_SUMMARIES)) summaries and $(REP_MANIFEST) written"
 endif
+# make paper-data-adopt: in a fresh clone every committed summary is older
+# than the ed just built and the command stamps just written, so make would
+# run the whole tier again.  This marks the committed runs and merges current
+# (touch, in make's order) where the manifest's parameters are this file's
+# and a merged summary's checksum is the manifest's (its box's realizations
+# with it); a missing or changed box is left to make paper-data or
+# tools/ed/submit-tier.sh.  It trusts that this build of ed computes what the
+# one the manifest names did: tests/test-slurm.sh reruns a box to check it.
+.PHONY: paper-data-adopt
+ifeq ($(QUALITY),paper)
+paper-data-adopt:
+	@test "$$(sed -n 's/^# params: //p' $(REP_MANIFEST))" = "$(strip $(REP_PARAMS))" || \
+	  { echo "paper-data-adopt: $(REP_MANIFEST) was made with other parameters than chapters/07-reproduction.mk: nothing adopted" >&2; exit 1; }
+	@rm -f $(B)/adopt.jobs && SCHED_JOBS=$(B)/adopt.jobs $(MAKE) --no-print-directory -s QUALITY=paper paper-data-jobs
+	@ok=$$(grep -v '^#' $(REP_MANIFEST) | { sha256sum -c 2> /dev/null || :; } | sed -n 's/: OK$$//p'); runs=""; \
+	for f in $$ok; do case $$f in */k/*) continue ;; esac; b=$${f##*/}; b=$${b%.tsv}; \
+	  runs="$$runs $$(ls $${f%/*}/runs/$${b}_s*.tsv $${f%/*}/runs/k/$${b}_s*.tsv 2> /dev/null || :)"; done; \
+	[ -z "$$ok" ] || touch $$runs $$ok; \
+	echo "paper-data-adopt: $$(echo $$ok | wc -w) of $(words $(REP_ALL_SUMMARIES)) summaries match $(REP_MANIFEST), marked current with their $$(echo $$runs | wc -w) realization files"
+else
+paper-data-adopt:
+	@$(MAKE) --no-print-directory QUALITY=paper paper-data-adopt
+endif
 CHECK_TAP += tests/test-report.sh
 CHECK_TAP += tests/test-repro-measured.sh
 CHECK_TAP += tests/test-tiers.sh

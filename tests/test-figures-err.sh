@@ -18,7 +18,11 @@
 #   - ERR=0, ERR=-1, ERR=abc: one line naming ERR, its value and the valid
 #     range, exit 2;
 #   - the quick tier's own figure data (when made) state the error of their
-#     points, equal to the same recomputation from its summaries.
+#     points, equal to the same recomputation from its summaries: Figs. 1 and
+#     2, the 3D boxes, the split ((f1 - f2)/2 of the d = 2 rectangles with the
+#     kinetic part), the validity map (its rectangles), the cost figure (f1_err
+#     of every realization of Fig. 1); and the titles of the split, validity,
+#     cost, density, structure-factor and measured-model figures state it.
 # About half a minute.  Support code: explains no physics.
 set -u
 # shellcheck source=SCRIPTDIR/lib.sh
@@ -71,16 +75,19 @@ range() { # FILE... with a line name and scale: the least and largest scale x na
   awk -F '\t' -v n="$n" -v k="$k" '$1 == n { v = k * $2; if (c++ == 0 || v < lo) lo = v; if (c == 1 || v > hi) hi = v }
     END { if (c) printf "%.17g %.17g %d\n", lo, hi, c }' "$@"
 }
-stated() { # FILE QUANTITY-PATTERN: the LO HI N of its "# error of" line
-  sed -n "s/^# error of $2 per box: \([^ ]*\) to \([^ ]*\) (\([0-9]*\) boxes.*/\1 \2 \3/p" "$1"
+stated() { # FILE QUANTITY-PATTERN [UNIT]: the LO HI N of its "# error of Q per UNIT" line (UNIT: box)
+  sed -n "s/^# error of $2 per ${3:-box}: \([^ ]*\) to \([^ ]*\) (\([0-9]*\) [a-z]*;.*/\1 \2 \3/p" "$1"
 }
 same3() { # "LO HI N" twice: equal to three digits
   echo "$1 $2" | awk '{ exit !(NF == 6 && $3 == $6 && ($1 - $4) ^ 2 <= (5e-3 * $4) ^ 2 && ($2 - $5) ^ 2 <= (5e-3 * $5) ^ 2) }'
 }
 rectangles() { for f in "$1"/*.tsv; do [ "$(val L1 "$f")" = "$(val L2 "$f")" ] || echo "$f"; done; }
-statement() { # LABEL FIGURE-DATA QUANTITY-PATTERN "LO HI N" from the summaries
-  got=$(stated "$2" "$3")
+statement() { # LABEL FIGURE-DATA QUANTITY-PATTERN "LO HI N" from the summaries [UNIT]
+  got=$(stated "$2" "$3" "${5:-box}")
   same3 "$got" "$4"; check $? "$1 states the error of its points, $got, as its summaries say: $4"
+}
+split_boxes() { # SUMMARY...: the boxes of the split figure, d = 2 rectangles with the kinetic part
+  for f; do [ "$(val d "$f")" = 2 ] && [ -n "$(val f1_minus_f2_kin "$f")" ] && [ "$(val L1 "$f")" != "$(val L2 "$f")" ] && echo "$f"; done
 }
 statement "Fig. 2 (to a target)" "$d/repro_fig2.tsv" f1 "$(range f1_err 1 "$d"/ed/fig2/*.tsv)"
 # shellcheck disable=SC2046
@@ -136,6 +143,20 @@ if [ -f $q/repro_fig2.tsv ] && [ -f $q/repro_fig1.tsv ] && [ -f $q/repro_box3d.t
   statement "the quick 3D boxes" $q/repro_box3d.tsv 'f3^(c) = (2\/3)(f3 - (f1 + f2)\/2)' "$(range f3_minus_f12_err 0.6666666666666666 $q/ed/box3d/*.tsv)"
   grep -q "error of f_1 per box .* to .*; make plan ERR=E prices a smaller one" $q/gp/repro_fig2.gp
   check $? "the quick Fig. 2's title states the error of its points"
+else
+  skip "the quick tier's figures are not made here (make figures)"
+fi
+# the other figures of simulated points: the split, the validity map, the cost (every realization's sigma(f1))
+if [ -f $q/repro_split.tsv ] && [ -f $q/repro_validity.tsv ] && [ -f $q/repro_cost.tsv ]; then
+  # shellcheck disable=SC2046
+  statement "the quick split" $q/repro_split.tsv 'f1^(c) = (f1 - f2)\/2' "$(range f1_minus_f2_err 0.5 $(split_boxes $q/ed/fig1/*.tsv $q/ed/alpha2/*.tsv $q/ed/modes/*.tsv))"
+  # shellcheck disable=SC2046
+  statement "the quick validity map" $q/repro_validity.tsv 'f1^(c) = (f1 - f2)\/2' "$(range f1_minus_f2_err 0.5 $(for a in $q/ed/valid/a*; do rectangles "$a"; done))"
+  statement "the quick cost figure" $q/repro_cost.tsv f1 "$(range f1_err 1 $q/ed/fig1/runs/*.tsv)" run
+  for g in split validity cost density modes measured; do
+    grep -q "error of .* per [a-z]* [0-9.e-]* to [0-9.e-]*" $q/gp/repro_$g.gp
+    check $? "the quick figure repro_$g states the error of its points in its title: $(grep -o 'error of [^"]*' $q/gp/repro_$g.gp | head -n 1)"
+  done
 else
   skip "the quick tier's figures are not made here (make figures)"
 fi

@@ -102,84 +102,14 @@ for c in munged mungekey slurmctld slurmd sbatch squeue scontrol scancel sinfo; 
   command -v $c > /dev/null || { make_checks; skip "$c missing after installing slurm-wlm and munge: no Slurm cluster"; exit 0; }
 done
 
-# A free TCP port of 127.0.0.1 (none listening), above 20000.
-free_port() {
-  while :; do
-    p=$(awk 'BEGIN { srand(); print 20000 + int(rand() * 40000) }')
-    ss -Htln "sport = :$p" 2> /dev/null | grep -q . || { echo "$p"; return; }
-    sleep 1
-  done
-}
 c=$tmp/cluster
-mkdir -p "$c/state" "$c/spool"
 export SLURM_CONF=$c/slurm.conf
 on_exit() {
-  # every job of this cluster, then its daemons, then munged: by their pid files
   [ -z "$dry" ] || wait "$dry"
-  if [ -s "$c/slurmctld.pid" ]; then
-    timeout 10 scancel --quiet --user=root 2> /dev/null
-    i=0; while [ $i -lt 20 ] && [ -n "$(timeout 5 squeue -h 2> /dev/null)" ]; do sleep 1; i=$((i + 1)); done
-    timeout 10 scontrol shutdown > /dev/null 2>&1
-  fi
-  for f in slurmd slurmctld munged; do
-    [ -s "$c/$f.pid" ] || continue
-    pid=$(cat "$c/$f.pid")
-    i=0; while [ $i -lt 10 ] && kill -0 "$pid" 2> /dev/null; do sleep 1; i=$((i + 1)); [ $i = 5 ] && kill "$pid" 2> /dev/null; done
-    kill -9 "$pid" 2> /dev/null
-  done
-  return 0
+  tests/slurm-cluster.sh stop "$c"
 }
-
-host=$(hostname -s)
-ctl_port=$(free_port); d_port=$(free_port)
-while [ "$d_port" = "$ctl_port" ]; do d_port=$(free_port); done
-mungekey --create --keyfile="$c/munge.key" > /dev/null 2>&1 || dd if=/dev/urandom of="$c/munge.key" bs=128 count=1 2> /dev/null
-chmod 600 "$c/munge.key"
-munged --force --key-file="$c/munge.key" --socket="$c/munge.sock" --pid-file="$c/munged.pid" \
-  --log-file="$c/munged.log" --seed-file="$c/munged.seed" > "$c/munged.out" 2>&1
-check $? "munged starts (its own key and socket in the test's folder)"
-cat > "$SLURM_CONF" <<EOF
-# a one-node cluster of tests/test-slurm.sh: this machine, 2 CPUs
-ClusterName=wbtest
-SlurmctldHost=$host(127.0.0.1)
-SlurmctldPort=$ctl_port
-SlurmdPort=$d_port
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-CredType=cred/munge
-AuthInfo=socket=$c/munge.sock
-StateSaveLocation=$c/state
-SlurmdSpoolDir=$c/spool
-SlurmctldPidFile=$c/slurmctld.pid
-SlurmdPidFile=$c/slurmd.pid
-SlurmctldLogFile=$c/slurmctld.log
-SlurmdLogFile=$c/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-JobCompType=jobcomp/none
-MpiDefault=none
-SwitchType=switch/none
-SchedulerType=sched/builtin
-SchedulerParameters=sched_interval=2
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-ReturnToService=2
-MinJobAge=600
-KillWait=5
-NodeName=wbnode NodeHostname=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=2000 State=UNKNOWN
-PartitionName=wb Nodes=wbnode Default=YES MaxTime=INFINITE State=UP
-EOF
-# The daemons (and so the jobs) run at nice 10: the machine is shared.
-nice -n 10 slurmctld > "$c/slurmctld.out" 2>&1 && nice -n 10 slurmd -N wbnode > "$c/slurmd.out" 2>&1
-rc=$?
-i=0
-while [ $rc = 0 ] && [ $i -lt 30 ] && [ "$(timeout 5 sinfo -h -n wbnode -o %T 2> /dev/null)" != idle ]; do sleep 1; i=$((i + 1)); done
-st=$(timeout 5 sinfo -h -n wbnode -o '%T %c' 2> /dev/null)
-if [ "$st" = "idle 2" ]; then ok "slurmctld and slurmd start: node wbnode idle with 2 CPUs (ports $ctl_port, $d_port)"
-else make_checks; nok "the one-node cluster did not come up (sinfo: '$st'; $(tail -1 "$c/slurmctld.log" 2> /dev/null))"; exit 0; fi
+if tests/slurm-cluster.sh start "$c" > "$tmp/cluster.out" 2>&1; then ok "munged, slurmctld and slurmd start (tests/slurm-cluster.sh): $(sed 's/^cluster: //; s/; SLURM_CONF.*/)/' "$tmp/cluster.out")"
+else make_checks; nok "$(tail -1 "$tmp/cluster.out")"; exit 0; fi
 
 # wait_jobs IDS SECONDS: until none of the jobs IDS (comma-separated) is queued
 wait_jobs() {
