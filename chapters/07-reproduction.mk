@@ -243,8 +243,8 @@ endif
 # run the whole tier again.  This marks the committed runs and merges current
 # (touch, in make's order) where the manifest's parameters are this file's
 # and a merged summary's checksum is the manifest's (its box's realizations
-# with it); a missing or changed box is left to make paper-data or
-# tools/ed/submit-tier.sh.  It trusts that this build of ed computes what the
+# with it; the manifest's paths read under this DATA); a missing or changed
+# box is left to make paper-data or tools/ed/submit-tier.sh.  It trusts that this build of ed computes what the
 # one the manifest names did: tests/test-slurm.sh reruns a box to check it.
 .PHONY: paper-data-adopt
 ifeq ($(QUALITY),paper)
@@ -252,7 +252,7 @@ paper-data-adopt:
 	@test "$$(sed -n 's/^# params: //p' $(REP_MANIFEST))" = "$(strip $(REP_PARAMS))" || \
 	  { echo "paper-data-adopt: $(REP_MANIFEST) was made with other parameters than chapters/07-reproduction.mk: nothing adopted" >&2; exit 1; }
 	@rm -f $(B)/adopt.jobs && SCHED_JOBS=$(B)/adopt.jobs $(MAKE) --no-print-directory -s QUALITY=paper paper-data-jobs
-	@ok=$$(grep -v '^#' $(REP_MANIFEST) | { sha256sum -c 2> /dev/null || :; } | sed -n 's/: OK$$//p'); runs=""; \
+	@ok=$$(grep -v '^#' $(REP_MANIFEST) | sed 's|  .*/ed/|  $(DATA)/ed/|' | { sha256sum -c 2> /dev/null || :; } | sed -n 's/: OK$$//p'); runs=""; \
 	for f in $$ok; do case $$f in */k/*) continue ;; esac; b=$${f##*/}; b=$${b%.tsv}; \
 	  runs="$$runs $$(ls $${f%/*}/runs/$${b}_s*.tsv $${f%/*}/runs/k/$${b}_s*.tsv 2> /dev/null || :)"; done; \
 	[ -z "$$ok" ] || touch $$runs $$ok; \

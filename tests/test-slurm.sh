@@ -13,12 +13,17 @@
 #     factors): the merged summaries equal those that make itself writes for
 #     the same boxes here; a second submission while they run submits nothing;
 #     a deleted run is all a later submission submits; a failing run makes
-#     the box "failed", and a new submission cancels its stuck merge.
+#     the box "failed", and a new submission cancels its stuck merge;
+#   - the README's path at paper quality on one box: a copy of the committed
+#     tier, adopted by make paper-data-adopt, one small box deleted:
+#     submit-tier.sh submits it alone, and its 10 files equal the committed
+#     ones, value for value.
+# The cluster is started and stopped by tests/slurm-cluster.sh.
 # Before the cluster, without Slurm: the paper tier's job list (a dry run of
 # every box at QUALITY=paper: GNU make 4.3 crashed there before the stamps
 # were named, Makefile "parameters") and the bad submissions (exit 2, one line).
 # Not root, or the packages not installable: the Slurm part is one SKIP line.
-# About a minute.  Support code: explains no physics.
+# About a minute and a half.  Support code: explains no physics.
 set -u
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
@@ -187,6 +192,32 @@ compare "resumed"
 tier
 grep -q "^submit-tier.sh: 0 boxes submitted (0 array tasks, 0 merges), 2 done" "$tmp/tier.out"
 check $? "with everything done, a submission submits nothing"
+
+# The README's path at paper quality, on one box: a copy of the committed
+# tier, adopted (make paper-data-adopt: a fresh record would rerun it all),
+# one box of the second alpha deleted; submit-tier.sh, as the README has it,
+# submits that box alone, and its summaries and structure factors equal the
+# committed ones value for value (its 4 runs: about 7 CPU s).
+pb=alpha2/a0.7_0.5x1
+pv="SAN=$san DATA=$tmp/paper STAMPS=$tmp/stamps-p"
+mkdir -p "$tmp/paper" && cp -a data/paper/ed "$tmp/paper/"
+# shellcheck disable=SC2086 # pv is a list of make variables
+make --no-print-directory -s $pv paper-data-adopt > "$tmp/adopt.log" 2>&1
+check $? "make paper-data-adopt on a copy of the committed tier: $(tail -n 1 "$tmp/adopt.log")"
+rm -f "$tmp/paper/ed/$pb.tsv" "$tmp/paper/ed/${pb%/*}/k/${pb#*/}.tsv" "$tmp/paper/ed/${pb%/*}/runs/${pb#*/}"_s*.tsv "$tmp/paper/ed/${pb%/*}/runs/k/${pb#*/}"_s*.tsv
+# shellcheck disable=SC2086
+OUT=$tmp/pjobs "$sub" $pv > "$tmp/psub.out" 2>&1
+grep -q "^submit-tier.sh: 1 boxes submitted (4 array tasks, 1 merges), [1-9][0-9]* done" "$tmp/psub.out" && grep -q "^submit-tier.sh: $pb: runs 1,2,3,4 (job" "$tmp/psub.out"
+check $? "then, with $pb deleted, submit-tier.sh (the whole paper tier) submits that box alone: $(tail -n 1 "$tmp/psub.out" | cut -d';' -f1)"
+# shellcheck disable=SC2086
+timeout 300 "$sub" --wait --boxes "$pb" $pv > "$tmp/pwait.out" 2>&1
+check $? "submit-tier.sh --wait --boxes $pb: $(tail -n 1 "$tmp/pwait.out" | cut -d';' -f1)"
+bad="" n=0
+for f in $(cd data/paper/ed && ls "$pb.tsv" "${pb%/*}/k/${pb#*/}.tsv" "${pb%/*}/runs/${pb#*/}"_s*.tsv "${pb%/*}/runs/k/${pb#*/}"_s*.tsv); do
+  n=$((n + 1)); same "$tmp/paper/ed/$f" "data/paper/ed/$f" || bad="$bad $f"
+done
+if [ -z "$bad" ]; then ok "the paper box through Slurm: its $n files (merged, structure factors, runs) equal the committed ones, value for value"
+else nok "the paper box through Slurm differs from the committed files:$bad"; fi
 
 # A failing realization (its folder of runs made a plain file: mkdir fails in
 # the job): the box is "failed", --wait exits non-zero, and a new submission
