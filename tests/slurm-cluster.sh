@@ -18,7 +18,7 @@ set -u
 usage() { echo "usage: tests/slurm-cluster.sh start|stop DIR" >&2; exit 2; }
 [ $# = 2 ] || usage
 c=$2
-export SLURM_CONF=$c/slurm.conf
+export SLURM_CONF="$c/slurm.conf"
 
 # A free TCP port of 127.0.0.1 (none listening), above 20000.
 free_port() {
