@@ -19,8 +19,8 @@
 #     range, exit 2;
 #   - the quick tier's own figure data (when made) state the error of their
 #     points, equal to the same recomputation from its summaries: Figs. 1 and
-#     2, the 3D boxes, the split ((f1 - f2)/2 of the d = 2 rectangles with the
-#     kinetic part), the validity map (its rectangles), the cost figure (f1_err
+#     2, the 3D boxes, the split ((f1 - f2)/2 of the d = 2 rectangles L1 x 1
+#     with the kinetic part), the validity map (its rectangles), the cost figure (f1_err
 #     of every realization of Fig. 1); and the titles of the split, validity,
 #     cost, density, structure-factor and measured-model figures state it.
 # About half a minute.  Support code: explains no physics.
@@ -86,8 +86,8 @@ statement() { # LABEL FIGURE-DATA QUANTITY-PATTERN "LO HI N" from the summaries 
   got=$(stated "$2" "$3" "${5:-box}")
   same3 "$got" "$4"; check $? "$1 states the error of its points, $got, as its summaries say: $4"
 }
-split_boxes() { # SUMMARY...: the boxes of the split figure, d = 2 rectangles with the kinetic part
-  for f; do [ "$(val d "$f")" = 2 ] && [ -n "$(val f1_minus_f2_kin "$f")" ] && [ "$(val L1 "$f")" != "$(val L2 "$f")" ] && echo "$f"; done
+split_boxes() { # SUMMARY...: the points of the split figure, d = 2 rectangles L1 x 1 with the kinetic part
+  for f; do [ "$(val d "$f")" = 2 ] && [ -n "$(val f1_minus_f2_kin "$f")" ] && [ "$(val L2 "$f")" = 1 ] && [ "$(val L1 "$f")" != 1 ] && echo "$f"; done
 }
 statement "Fig. 2 (to a target)" "$d/repro_fig2.tsv" f1 "$(range f1_err 1 "$d"/ed/fig2/*.tsv)"
 # shellcheck disable=SC2046
