@@ -13,12 +13,17 @@
 #     factors): the merged summaries equal those that make itself writes for
 #     the same boxes here; a second submission while they run submits nothing;
 #     a deleted run is all a later submission submits; a failing run makes
-#     the box "failed", and a new submission cancels its stuck merge.
+#     the box "failed", and a new submission cancels its stuck merge;
+#   - the README's path at paper quality on one box: a copy of the committed
+#     tier, adopted by make paper-data-adopt, one small box deleted:
+#     submit-tier.sh submits it alone, and its 10 files equal the committed
+#     ones, value for value.
+# The cluster is started and stopped by tests/slurm-cluster.sh.
 # Before the cluster, without Slurm: the paper tier's job list (a dry run of
 # every box at QUALITY=paper: GNU make 4.3 crashed there before the stamps
 # were named, Makefile "parameters") and the bad submissions (exit 2, one line).
 # Not root, or the packages not installable: the Slurm part is one SKIP line.
-# About a minute.  Support code: explains no physics.
+# About a minute and a half.  Support code: explains no physics.
 set -u
 # shellcheck source=SCRIPTDIR/lib.sh
 . "$(dirname "$0")/lib.sh"
@@ -102,84 +107,14 @@ for c in munged mungekey slurmctld slurmd sbatch squeue scontrol scancel sinfo; 
   command -v $c > /dev/null || { make_checks; skip "$c missing after installing slurm-wlm and munge: no Slurm cluster"; exit 0; }
 done
 
-# A free TCP port of 127.0.0.1 (none listening), above 20000.
-free_port() {
-  while :; do
-    p=$(awk 'BEGIN { srand(); print 20000 + int(rand() * 40000) }')
-    ss -Htln "sport = :$p" 2> /dev/null | grep -q . || { echo "$p"; return; }
-    sleep 1
-  done
-}
 c=$tmp/cluster
-mkdir -p "$c/state" "$c/spool"
 export SLURM_CONF=$c/slurm.conf
 on_exit() {
-  # every job of this cluster, then its daemons, then munged: by their pid files
   [ -z "$dry" ] || wait "$dry"
-  if [ -s "$c/slurmctld.pid" ]; then
-    timeout 10 scancel --quiet --user=root 2> /dev/null
-    i=0; while [ $i -lt 20 ] && [ -n "$(timeout 5 squeue -h 2> /dev/null)" ]; do sleep 1; i=$((i + 1)); done
-    timeout 10 scontrol shutdown > /dev/null 2>&1
-  fi
-  for f in slurmd slurmctld munged; do
-    [ -s "$c/$f.pid" ] || continue
-    pid=$(cat "$c/$f.pid")
-    i=0; while [ $i -lt 10 ] && kill -0 "$pid" 2> /dev/null; do sleep 1; i=$((i + 1)); [ $i = 5 ] && kill "$pid" 2> /dev/null; done
-    kill -9 "$pid" 2> /dev/null
-  done
-  return 0
+  tests/slurm-cluster.sh stop "$c"
 }
-
-host=$(hostname -s)
-ctl_port=$(free_port); d_port=$(free_port)
-while [ "$d_port" = "$ctl_port" ]; do d_port=$(free_port); done
-mungekey --create --keyfile="$c/munge.key" > /dev/null 2>&1 || dd if=/dev/urandom of="$c/munge.key" bs=128 count=1 2> /dev/null
-chmod 600 "$c/munge.key"
-munged --force --key-file="$c/munge.key" --socket="$c/munge.sock" --pid-file="$c/munged.pid" \
-  --log-file="$c/munged.log" --seed-file="$c/munged.seed" > "$c/munged.out" 2>&1
-check $? "munged starts (its own key and socket in the test's folder)"
-cat > "$SLURM_CONF" <<EOF
-# a one-node cluster of tests/test-slurm.sh: this machine, 2 CPUs
-ClusterName=wbtest
-SlurmctldHost=$host(127.0.0.1)
-SlurmctldPort=$ctl_port
-SlurmdPort=$d_port
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-CredType=cred/munge
-AuthInfo=socket=$c/munge.sock
-StateSaveLocation=$c/state
-SlurmdSpoolDir=$c/spool
-SlurmctldPidFile=$c/slurmctld.pid
-SlurmdPidFile=$c/slurmd.pid
-SlurmctldLogFile=$c/slurmctld.log
-SlurmdLogFile=$c/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-JobCompType=jobcomp/none
-MpiDefault=none
-SwitchType=switch/none
-SchedulerType=sched/builtin
-SchedulerParameters=sched_interval=2
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-ReturnToService=2
-MinJobAge=600
-KillWait=5
-NodeName=wbnode NodeHostname=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=2000 State=UNKNOWN
-PartitionName=wb Nodes=wbnode Default=YES MaxTime=INFINITE State=UP
-EOF
-# The daemons (and so the jobs) run at nice 10: the machine is shared.
-nice -n 10 slurmctld > "$c/slurmctld.out" 2>&1 && nice -n 10 slurmd -N wbnode > "$c/slurmd.out" 2>&1
-rc=$?
-i=0
-while [ $rc = 0 ] && [ $i -lt 30 ] && [ "$(timeout 5 sinfo -h -n wbnode -o %T 2> /dev/null)" != idle ]; do sleep 1; i=$((i + 1)); done
-st=$(timeout 5 sinfo -h -n wbnode -o '%T %c' 2> /dev/null)
-if [ "$st" = "idle 2" ]; then ok "slurmctld and slurmd start: node wbnode idle with 2 CPUs (ports $ctl_port, $d_port)"
-else make_checks; nok "the one-node cluster did not come up (sinfo: '$st'; $(tail -1 "$c/slurmctld.log" 2> /dev/null))"; exit 0; fi
+if tests/slurm-cluster.sh start "$c" > "$tmp/cluster.out" 2>&1; then ok "munged, slurmctld and slurmd start (tests/slurm-cluster.sh): $(sed 's/^cluster: //; s/; SLURM_CONF.*/)/' "$tmp/cluster.out")"
+else make_checks; nok "$(tail -1 "$tmp/cluster.out")"; exit 0; fi
 
 # wait_jobs IDS SECONDS: until none of the jobs IDS (comma-separated) is queued
 wait_jobs() {
@@ -257,6 +192,32 @@ compare "resumed"
 tier
 grep -q "^submit-tier.sh: 0 boxes submitted (0 array tasks, 0 merges), 2 done" "$tmp/tier.out"
 check $? "with everything done, a submission submits nothing"
+
+# The README's path at paper quality, on one box: a copy of the committed
+# tier, adopted (make paper-data-adopt: a fresh record would rerun it all),
+# one box of the second alpha deleted; submit-tier.sh, as the README has it,
+# submits that box alone, and its summaries and structure factors equal the
+# committed ones value for value (its 4 runs: about 7 CPU s).
+pb=alpha2/a0.7_0.5x1
+pv="SAN=$san DATA=$tmp/paper STAMPS=$tmp/stamps-p"
+mkdir -p "$tmp/paper" && cp -a data/paper/ed "$tmp/paper/"
+# shellcheck disable=SC2086 # pv is a list of make variables
+make --no-print-directory -s $pv paper-data-adopt > "$tmp/adopt.log" 2>&1
+check $? "make paper-data-adopt on a copy of the committed tier: $(tail -n 1 "$tmp/adopt.log")"
+rm -f "$tmp/paper/ed/$pb.tsv" "$tmp/paper/ed/${pb%/*}/k/${pb#*/}.tsv" "$tmp/paper/ed/${pb%/*}/runs/${pb#*/}"_s*.tsv "$tmp/paper/ed/${pb%/*}/runs/k/${pb#*/}"_s*.tsv
+# shellcheck disable=SC2086
+OUT=$tmp/pjobs "$sub" $pv > "$tmp/psub.out" 2>&1
+grep -q "^submit-tier.sh: 1 boxes submitted (4 array tasks, 1 merges), [1-9][0-9]* done" "$tmp/psub.out" && grep -q "^submit-tier.sh: $pb: runs 1,2,3,4 (job" "$tmp/psub.out"
+check $? "then, with $pb deleted, submit-tier.sh (the whole paper tier) submits that box alone: $(tail -n 1 "$tmp/psub.out" | cut -d';' -f1)"
+# shellcheck disable=SC2086
+timeout 300 "$sub" --wait --boxes "$pb" $pv > "$tmp/pwait.out" 2>&1
+check $? "submit-tier.sh --wait --boxes $pb: $(tail -n 1 "$tmp/pwait.out" | cut -d';' -f1)"
+bad="" n=0
+for f in $(cd data/paper/ed && ls "$pb.tsv" "${pb%/*}/k/${pb#*/}.tsv" "${pb%/*}/runs/${pb#*/}"_s*.tsv "${pb%/*}/runs/k/${pb#*/}"_s*.tsv); do
+  n=$((n + 1)); same "$tmp/paper/ed/$f" "data/paper/ed/$f" || bad="$bad $f"
+done
+if [ -z "$bad" ]; then ok "the paper box through Slurm: its $n files (merged, structure factors, runs) equal the committed ones, value for value"
+else nok "the paper box through Slurm differs from the committed files:$bad"; fi
 
 # A failing realization (its folder of runs made a plain file: mkdir fails in
 # the job): the box is "failed", --wait exits non-zero, and a new submission
