@@ -10,7 +10,8 @@
 # in DIR, on free ports of 127.0.0.1 above 20000; the node wbnode with
 # CPUs=2, the partition wb; the daemons (and so the jobs) at nice 10.  Exit 0
 # once the node is idle with 2 CPUs (one line "cluster: ..." on stdout),
-# 1 with one line on stderr when a daemon does not come up (stop cleans up).
+# 1 with one line on stderr when a daemon does not come up (stop cleans up),
+# 3 when slurmd cannot run on this machine (no cgroup filesystem: a chroot).
 # stop: cancels every job of the cluster, shuts it down and ends the
 # daemons by their pid files in DIR (kill -9 after 10 s); leaves DIR.
 # Support code: explains no physics.
@@ -96,6 +97,8 @@ EOF
   while [ $rc = 0 ] && [ $i -lt 30 ] && [ "$(timeout 5 sinfo -h -n wbnode -o %T 2> /dev/null)" != idle ]; do sleep 1; i=$((i + 1)); done
   st=$(timeout 5 sinfo -h -n wbnode -o '%T %c' 2> /dev/null)
   if [ "$st" = "idle 2" ]; then echo "cluster: node wbnode idle with 2 CPUs (ports $ctl_port, $d_port; SLURM_CONF=$SLURM_CONF)"
+  elif grep -q 'No filesystem mounted on /sys/fs/cgroup' "$c/slurmd.log" 2> /dev/null; then
+    echo "slurm-cluster.sh: slurmd cannot run here: no cgroup filesystem is mounted on /sys/fs/cgroup (a chroot or a container without one)" >&2; exit 3
   else echo "slurm-cluster.sh: the one-node cluster did not come up (sinfo: '$st'; $(tail -1 "$c/slurmctld.log" 2> /dev/null))" >&2; exit 1; fi
 }
 

@@ -113,8 +113,12 @@ on_exit() {
   [ -z "$dry" ] || wait "$dry"
   tests/slurm-cluster.sh stop "$c"
 }
-if tests/slurm-cluster.sh start "$c" > "$tmp/cluster.out" 2>&1; then ok "munged, slurmctld and slurmd start (tests/slurm-cluster.sh): $(sed 's/^cluster: //; s/; SLURM_CONF.*/)/' "$tmp/cluster.out")"
-else make_checks; nok "$(tail -1 "$tmp/cluster.out")"; exit 0; fi
+tests/slurm-cluster.sh start "$c" > "$tmp/cluster.out" 2>&1
+case $? in
+  0) ok "munged, slurmctld and slurmd start (tests/slurm-cluster.sh): $(sed 's/^cluster: //; s/; SLURM_CONF.*/)/' "$tmp/cluster.out")" ;;
+  3) make_checks; skip "$(tail -1 "$tmp/cluster.out"): no Slurm cluster"; exit 0 ;;
+  *) make_checks; nok "$(tail -1 "$tmp/cluster.out")"; exit 0 ;;
+esac
 
 # wait_jobs IDS SECONDS: until none of the jobs IDS (comma-separated) is queued
 wait_jobs() {
